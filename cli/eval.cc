@@ -1,0 +1,264 @@
+// indoorkit eval: DESIGN §8 metrics for one prediction, or a benchmark over generated worlds.
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "common.h"
+#include "indoorkit/export/export.h"
+#include "indoorkit/navmodel/error.h"
+#include "indoorkit/navmodel/evaluate.h"
+#include "indoorkit/navmodel/io.h"
+#include "indoorkit/samples/generator.h"
+
+namespace indoorkit::cli {
+
+namespace {
+
+using json = nlohmann::json;
+
+// A prediction method for the benchmark. The harness's own reference methods show that it is
+// honest (truth scores perfectly, a shift shows as a shift, ...); the pipelines of later
+// stages register here under their command's name.
+struct Method {
+  const char* name;
+  const char* description;
+  bool needs_photo;
+  std::function<Building(const samples::World&)> predict;
+};
+
+const std::vector<Method>& Methods() {
+  static const std::vector<Method> methods = {
+      {"truth", "the truth itself (scores perfectly)", false, [](const samples::World& w) { return w.building; }},
+      {"shifted", "the truth moved 1 m east (boundary and centroid error ~1 m)", false,
+       [](const samples::World& w) {
+         Building b = w.building;
+         const Vec2 d(1.0, 0.0);
+         auto move = [&](Ring& r) { for (auto& p : r) p += d; };
+         move(b.footprint.outer);
+         for (auto& h : b.footprint.holes) move(h);
+         for (auto& s : b.storeys) {
+           for (auto& sp : s.spaces) {
+             move(sp.polygon.outer);
+             for (auto& h : sp.polygon.holes) move(h);
+           }
+           for (auto& o : s.openings) o.centre += d;
+           for (auto& wl : s.walls) { wl.start += d; wl.end += d; }
+         }
+         return b;
+       }},
+      {"half", "every second room removed (recall ~0.5)", false,
+       [](const samples::World& w) {
+         Building b = w.building;
+         for (auto& s : b.storeys) {
+           std::vector<Space> keep;
+           int k = 0;
+           for (auto& sp : s.spaces)
+             if (sp.kind != SpaceKind::kRoom || (k++ % 2) == 0) keep.push_back(sp);
+           s.spaces = keep;
+         }
+         return b;
+       }},
+      {"empty", "no spaces at all (scores zero)", false,
+       [](const samples::World& w) {
+         Building b = w.building;
+         for (auto& s : b.storeys) {
+           s.spaces.clear();
+           s.openings.clear();
+         }
+         b.footprint = Polygon{};
+         return b;
+       }},
+  };
+  return methods;
+}
+
+std::string F(double v, int d) { return std::isfinite(v) ? FormatFixed(v, d) : "-"; }
+
+void PrintResult(const EvalResult& r) {
+  std::cout << "spaces: " << r.spaces.matched << " matched of " << r.spaces.true_count << " true, "
+            << r.spaces.pred_count << " predicted\n"
+            << "  recall@IoU0.5     " << F(r.spaces.recall, 3) << "\n"
+            << "  precision@IoU0.5  " << F(r.spaces.precision, 3) << "\n"
+            << "  mean IoU          " << F(r.spaces.mean_iou, 3) << "\n"
+            << "  kind accuracy     " << F(r.spaces.kind_accuracy, 3) << "\n"
+            << "  ref accuracy      " << F(r.spaces.ref_accuracy, 3) << " (" << r.spaces.true_with_ref << " refs)\n"
+            << "boundary RMS        " << F(r.boundary_rms_m, 3) << " m\n"
+            << "georeference        " << (r.georeferenced ? "" : "(not georeferenced) ") << "centroid error "
+            << F(r.centroid_error_m, 3) << " m, rotation error " << F(r.rotation_error_deg, 3) << " deg\n"
+            << "storey height error " << F(r.storey_height_error_m, 3) << " m\n"
+            << "doors: " << r.doors.matched << " matched of " << r.doors.true_count << " true, " << r.doors.pred_count
+            << " predicted; recall " << F(r.doors.recall, 3) << ", precision " << F(r.doors.precision, 3)
+            << ", mean error " << F(r.doors.mean_error_m, 3) << " m\n";
+}
+
+struct Row {
+  std::string style;
+  uint64_t seed;
+  EvalResult r;
+  double gen_ms, pred_ms, eval_ms;
+};
+
+// Mean of the finite values.
+struct Mean {
+  double sum = 0;
+  int n = 0;
+  void Add(double v) {
+    if (std::isfinite(v)) { sum += v; ++n; }
+  }
+  double Get() const { return n ? sum / n : std::nan(""); }
+};
+
+struct Agg {
+  int worlds = 0;
+  Mean recall, precision, miou, kind, ref, brms, cerr, rerr, herr, drec, dprec, gen, pred, eval;
+  void Add(const Row& w) {
+    ++worlds;
+    recall.Add(w.r.spaces.recall);
+    precision.Add(w.r.spaces.precision);
+    miou.Add(w.r.spaces.mean_iou);
+    kind.Add(w.r.spaces.kind_accuracy);
+    ref.Add(w.r.spaces.ref_accuracy);
+    brms.Add(w.r.boundary_rms_m);
+    cerr.Add(w.r.centroid_error_m);
+    rerr.Add(w.r.rotation_error_deg);
+    herr.Add(w.r.storey_height_error_m);
+    drec.Add(w.r.doors.recall);
+    dprec.Add(w.r.doors.precision);
+    gen.Add(w.gen_ms);
+    pred.Add(w.pred_ms);
+    eval.Add(w.eval_ms);
+  }
+  json Json() const {
+    auto n = [](const Mean& m) -> json { return std::isfinite(m.Get()) ? json(m.Get()) : json(nullptr); };
+    return {{"worlds", worlds}, {"recall", n(recall)}, {"precision", n(precision)}, {"mean_iou", n(miou)},
+            {"kind_accuracy", n(kind)}, {"ref_accuracy", n(ref)}, {"boundary_rms_m", n(brms)},
+            {"centroid_error_m", n(cerr)}, {"rotation_error_deg", n(rerr)}, {"storey_height_error_m", n(herr)},
+            {"door_recall", n(drec)}, {"door_precision", n(dprec)}, {"generate_ms", n(gen)},
+            {"predict_ms", n(pred)}, {"evaluate_ms", n(eval)}};
+  }
+};
+
+void PrintTable(const std::map<std::string, Agg>& by_style, const Agg& all) {
+  std::cout << std::left << std::setw(8) << "style" << std::right << std::setw(7) << "worlds" << std::setw(8) << "recall"
+            << std::setw(8) << "prec" << std::setw(7) << "mIoU" << std::setw(7) << "kind" << std::setw(7) << "ref"
+            << std::setw(9) << "bRMS_m" << std::setw(9) << "cent_m" << std::setw(8) << "rot_d" << std::setw(8)
+            << "hgt_m" << std::setw(8) << "doorR" << std::setw(9) << "gen_ms" << std::setw(9) << "pred_ms" << "\n";
+  auto line = [](const std::string& name, const Agg& a) {
+    std::cout << std::left << std::setw(8) << name << std::right << std::setw(7) << a.worlds << std::setw(8)
+              << F(a.recall.Get(), 3) << std::setw(8) << F(a.precision.Get(), 3) << std::setw(7) << F(a.miou.Get(), 3)
+              << std::setw(7) << F(a.kind.Get(), 3) << std::setw(7) << F(a.ref.Get(), 3) << std::setw(9)
+              << F(a.brms.Get(), 3) << std::setw(9) << F(a.cerr.Get(), 3) << std::setw(8) << F(a.rerr.Get(), 2)
+              << std::setw(8) << F(a.herr.Get(), 3) << std::setw(8) << F(a.drec.Get(), 3) << std::setw(9)
+              << F(a.gen.Get(), 0) << std::setw(9) << F(a.pred.Get(), 0) << "\n";
+  };
+  for (const auto& [s, a] : by_style) line(s, a);
+  line("all", all);
+}
+
+}  // namespace
+
+std::function<int()> SetupEval(CLI::App* app) {
+  struct Args {
+    std::string pred, truth, json_out, seeds, styles = "cycle", method = "truth";
+    double photo_mp = 12.0;
+  };
+  auto a = std::make_shared<Args>();
+  std::vector<std::string> names;
+  for (const auto& m : Methods()) names.push_back(m.name);
+  app->add_option("PREDICTION", a->pred, "Predicted model (.indoor.json or .geojson)");
+  app->add_option("-t,--truth", a->truth, "Truth model (.indoor.json)");
+  app->add_option("--seeds", a->seeds, "Benchmark over generated worlds, e.g. 1-50");
+  app->add_option("--styles", a->styles,
+                  "With --seeds: 'cycle' (each seed's own style), 'all', or a list such as din,ru (each seed in each)");
+  app->add_option("--method", a->method, "With --seeds: the predictor to benchmark")->check(CLI::IsMember(names));
+  app->add_option("--photo-mp", a->photo_mp, "With --seeds: photo size for methods that read photos")->check(CLI::Range(0.3, 40.0));
+  app->add_option("--json", a->json_out, "Also write the results as JSON to this file");
+  std::string footer = "Metrics (DESIGN §8): space recall/precision at IoU >= 0.5 (Hungarian matching), mean IoU,\n"
+                       "kind and room-number accuracy, boundary RMS (true boundaries sampled every 0.1 m, capped\n"
+                       "at 2 m), footprint centroid and rotation error, storey height error, door recall within 0.5 m.\n"
+                       "Methods for --seeds:\n";
+  for (const auto& m : Methods()) footer += std::string("  ") + m.name + ": " + m.description + "\n";
+  footer += "Examples:\n  indoorkit eval pred.indoor.json --truth truth.indoor.json\n"
+            "  indoorkit eval --seeds 1-50 --method truth --json bench.json\n";
+  app->footer(footer);
+  return [a]() {
+    if (a->seeds.empty()) {
+      if (a->pred.empty() || a->truth.empty())
+        throw CheckError("give PREDICTION and --truth, or --seeds for a benchmark");
+      Report report;
+      const Building truth = ReadModel(a->truth, &report);
+      const Building pred = ReadModel(a->pred, &report);
+      const EvalResult r = Evaluate(truth, pred, {}, &report);
+      GetConsole().Findings(report, "eval");
+      PrintResult(r);
+      if (!a->json_out.empty()) WriteFileAtomic(a->json_out, EvalResultToJson(r) + "\n");
+      return kExitOk;
+    }
+    if (!a->pred.empty() || !a->truth.empty()) throw CheckError("--seeds runs a benchmark: give no PREDICTION or --truth");
+    const auto seeds = ParseSeedList(a->seeds);
+    std::vector<std::string> styles;
+    if (a->styles != "cycle") styles = ParseStyleList(a->styles);
+    const Method* method = nullptr;
+    for (const auto& m : Methods())
+      if (a->method == m.name) method = &m;
+    std::vector<Row> rows;
+    const size_t total = seeds.size() * std::max<size_t>(1, styles.size());
+    Progress progress("eval", total);
+    for (uint64_t seed : seeds) {
+      const std::vector<std::string> run_styles = styles.empty() ? std::vector<std::string>{""} : styles;
+      for (const auto& style : run_styles) {
+        samples::WorldOptions wo;
+        wo.seed = seed;
+        wo.style = style;
+        wo.photo = method->needs_photo;
+        wo.photo_megapixels = a->photo_mp;
+        const auto t0 = std::chrono::steady_clock::now();
+        Report report;
+        const samples::World w = samples::GenerateWorld(wo, &report);
+        const auto t1 = std::chrono::steady_clock::now();
+        const Building pred = method->predict(w);
+        const auto t2 = std::chrono::steady_clock::now();
+        const EvalResult r = Evaluate(w.building, pred, {}, &report);
+        const auto t3 = std::chrono::steady_clock::now();
+        auto ms = [](auto x, auto y) { return std::chrono::duration<double, std::milli>(y - x).count(); };
+        rows.push_back({w.style, seed, r, ms(t0, t1), ms(t1, t2), ms(t2, t3)});
+        progress.Step("seed " + std::to_string(seed));
+      }
+    }
+    std::map<std::string, Agg> by_style;
+    Agg all;
+    for (const auto& r : rows) {
+      by_style[r.style].Add(r);
+      all.Add(r);
+    }
+    std::cout << "method " << method->name << ", " << rows.size() << " worlds (seeds " << a->seeds << ")\n";
+    PrintTable(by_style, all);
+    if (!a->json_out.empty()) {
+      json j;
+      j["method"] = method->name;
+      j["seeds"] = a->seeds;
+      j["overall"] = all.Json();
+      for (const auto& [s, agg] : by_style) j["per_style"][s] = agg.Json();
+      json worlds = json::array();
+      for (const auto& r : rows) {
+        json w = json::parse(EvalResultToJson(r.r));
+        w["seed"] = r.seed;
+        w["style"] = r.style;
+        w["generate_ms"] = r.gen_ms;
+        w["predict_ms"] = r.pred_ms;
+        w["evaluate_ms"] = r.eval_ms;
+        worlds.push_back(w);
+      }
+      j["worlds"] = worlds;
+      WriteFileAtomic(a->json_out, j.dump(1) + "\n");
+    }
+    return kExitOk;
+  };
+}
+
+}  // namespace indoorkit::cli

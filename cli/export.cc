@@ -1,0 +1,54 @@
+// indoorkit export: a model in standard formats.
+#include <filesystem>
+#include <iostream>
+
+#include "common.h"
+#include "indoorkit/export/export.h"
+#include "indoorkit/navmodel/error.h"
+
+namespace indoorkit::cli {
+
+std::function<int()> SetupExport(CLI::App* app) {
+  struct Args {
+    std::string model, out;
+    std::vector<std::string> formats;
+  };
+  auto a = std::make_shared<Args>();
+  std::vector<std::string> names;
+  for (const auto& f : ExportFormats()) names.push_back(f.name);
+  app->add_option("MODEL", a->model, "A model (.indoor.json or .geojson)")->required();
+  app->add_option("-f,--format", a->formats, "Format(s) to write")->required()->check(CLI::IsMember(names));
+  app->add_option("-o,--output", a->out, "Output file; a directory when several formats are given")->required();
+  std::string footer = "Formats:\n";
+  for (const auto& f : ExportFormats()) footer += "  " + f.name + " (" + f.extension + "): " + f.description + "\n";
+  footer += "Examples:\n  indoorkit export model.indoor.json --format geojson -o model.geojson\n"
+            "  indoorkit export model.indoor.json -f geojson -f native -o out/\n";
+  app->footer(footer);
+  return [a]() {
+    Report report;
+    const Building b = ReadModel(a->model, &report);
+    GetConsole().Findings(report, a->model);
+    if (a->formats.size() == 1 && !std::filesystem::is_directory(a->out)) {
+      ExportBuilding(b, a->formats[0], a->out, &report);
+      std::cout << a->out << "\n";
+      return kExitOk;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(a->out, ec);
+    if (ec) throw IoError(a->out, "cannot create directory: " + ec.message());
+    std::string stem = std::filesystem::path(a->model).filename().string();
+    for (const char* ext : {".indoor.json", ".geojson", ".json"})
+      if (stem.size() > std::string(ext).size() && stem.compare(stem.size() - std::string(ext).size(), std::string::npos, ext) == 0) {
+        stem = stem.substr(0, stem.size() - std::string(ext).size());
+        break;
+      }
+    for (const auto& name : a->formats) {
+      const std::string path = (std::filesystem::path(a->out) / (stem + FindExportFormat(name).extension)).string();
+      ExportBuilding(b, name, path, &report);
+      std::cout << path << "\n";
+    }
+    return kExitOk;
+  };
+}
+
+}  // namespace indoorkit::cli

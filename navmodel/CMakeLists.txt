@@ -1,0 +1,18 @@
+set(headers
+  indoorkit/navmodel/error.h
+  indoorkit/navmodel/report.h
+  indoorkit/navmodel/geometry.h
+  indoorkit/navmodel/georef.h
+  indoorkit/navmodel/model.h
+  indoorkit/navmodel/io.h
+  indoorkit/navmodel/validate.h
+  indoorkit/navmodel/osm.h
+  indoorkit/navmodel/evaluate.h)
+indoorkit_add_library(NAME navmodel
+  SOURCES
+    src/error.cc src/report.cc src/geometry.cc src/polygon_ops.cc src/georef.cc
+    src/model.cc src/io.cc src/validate.cc src/osm.cc src/evaluate.cc
+  HEADERS ${headers}
+  PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS ${GeographicLib_LIBRARIES} nlohmann_json::nlohmann_json LibXml2::LibXml2 Boost::headers)
+target_include_directories(indoorkit_navmodel PRIVATE ${GeographicLib_INCLUDE_DIRS})

@@ -1,0 +1,66 @@
+#pragma once
+/// \brief The metrics of DESIGN §8: a predicted model against a truth model.
+///
+/// The prediction is brought into the truth's local frame through WGS84 when both are
+/// georeferenced; otherwise the frames are taken as equal and the georeference metrics are
+/// unavailable (NaN, finding EVAL_NO_GEOREFERENCE).
+#include <string>
+#include <vector>
+
+#include "indoorkit/navmodel/model.h"
+#include "indoorkit/navmodel/report.h"
+
+namespace indoorkit {
+
+struct EvalOptions {
+  double iou_threshold = 0.5;          ///< a match counts at IoU >= this
+  double boundary_step_m = 0.1;        ///< sampling of the true boundaries
+  double boundary_cap_m = 2.0;         ///< distances are capped here
+  double door_radius_m = 0.5;          ///< a door matches within this distance
+  void Check() const;
+};
+
+struct SpaceMetrics {
+  int true_count = 0;
+  int pred_count = 0;
+  int matched = 0;          ///< matched pairs with IoU >= threshold
+  double recall = 0;
+  double precision = 0;
+  double mean_iou = 0;      ///< over true spaces, unmatched = 0
+  double kind_accuracy = 0; ///< over matched pairs; NaN when none matched
+  int true_with_ref = 0;
+  double ref_accuracy = 0;  ///< over true spaces with a ref; NaN when none has one
+};
+
+struct DoorMetrics {
+  int true_count = 0;
+  int pred_count = 0;
+  int matched = 0;
+  double recall = 0;     ///< NaN when there are no true doors
+  double precision = 0;  ///< NaN when there are no predicted doors
+  double mean_error_m = 0;  ///< over matched doors; NaN when none
+};
+
+struct EvalResult {
+  SpaceMetrics spaces;
+  double boundary_rms_m = 0;       ///< true boundary samples to nearest predicted boundary
+  bool georeferenced = false;
+  double centroid_error_m = 0;     ///< footprint centroid distance; NaN if unavailable
+  double rotation_error_deg = 0;   ///< NaN if unavailable
+  double storey_height_error_m = 0;  ///< max over matched storeys; NaN if none
+  DoorMetrics doors;
+  int storeys_true = 0;
+  int storeys_matched = 0;
+};
+
+/// Hungarian assignment on a cost matrix (rows x cols, any shape); returns for each row the
+/// assigned column or -1. Minimises the total cost. O(n^3).
+std::vector<int> HungarianAssign(const std::vector<std::vector<double>>& cost);
+
+EvalResult Evaluate(const Building& truth, const Building& prediction,
+                    const EvalOptions& options = {}, Report* report = nullptr);
+
+/// JSON object text of a result (NaN written as null), keys sorted.
+std::string EvalResultToJson(const EvalResult& result);
+
+}  // namespace indoorkit

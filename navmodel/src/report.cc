@@ -1,0 +1,116 @@
+#include "indoorkit/navmodel/report.h"
+
+#include <algorithm>
+
+namespace indoorkit {
+
+const char* SeverityName(Severity s) {
+  switch (s) {
+    case Severity::kInfo: return "info";
+    case Severity::kWarning: return "warning";
+    case Severity::kError: return "error";
+  }
+  return "?";
+}
+
+namespace {
+struct CodeInfo {
+  Code code;
+  const char* name;
+  const char* description;
+};
+// The catalogue. docs/report-codes.md lists the same; a test keeps them in step.
+const CodeInfo kCodes[] = {
+    {Code::kRingTooFewPoints, "RING_TOO_FEW_POINTS", "a ring has fewer than 3 distinct vertices"},
+    {Code::kRingDuplicatePoints, "RING_DUPLICATE_POINTS", "a ring repeats a vertex consecutively"},
+    {Code::kRingNotClosed, "RING_NOT_CLOSED", "a ring's first and last vertex differ where closure is required"},
+    {Code::kRingSelfIntersection, "RING_SELF_INTERSECTION", "a ring crosses or touches itself"},
+    {Code::kNonFiniteCoordinate, "NON_FINITE_COORDINATE", "a coordinate is NaN or infinite"},
+    {Code::kOuterRingClockwise, "OUTER_RING_CLOCKWISE", "an outer ring is clockwise (must be counter-clockwise)"},
+    {Code::kHoleCounterClockwise, "HOLE_COUNTER_CLOCKWISE", "a hole is counter-clockwise (must be clockwise)"},
+    {Code::kHoleOutsideOuter, "HOLE_OUTSIDE_OUTER", "a hole is not inside its outer ring"},
+    {Code::kRingsIntersect, "RINGS_INTERSECT", "two rings of one polygon cross or touch"},
+    {Code::kZeroArea, "ZERO_AREA", "a polygon has (almost) no area"},
+    {Code::kSpacesOverlap, "SPACES_OVERLAP", "two spaces of a storey overlap"},
+    {Code::kSpaceOutsideFootprint, "SPACE_OUTSIDE_FOOTPRINT", "a space sticks out of the building footprint"},
+    {Code::kSpaceTooSmall, "SPACE_TOO_SMALL", "a space is smaller than the minimum area"},
+    {Code::kOpeningOffWall, "OPENING_OFF_WALL", "an opening's centre is not on its wall"},
+    {Code::kOpeningWiderThanWall, "OPENING_WIDER_THAN_WALL", "an opening does not fit within its wall's length"},
+    {Code::kOpeningUnknownWall, "OPENING_UNKNOWN_WALL", "an opening names a wall that does not exist"},
+    {Code::kOpeningUnknownSpace, "OPENING_UNKNOWN_SPACE", "an opening names a space that does not exist"},
+    {Code::kOpeningBadSize, "OPENING_BAD_SIZE", "an opening's width or height is not positive"},
+    {Code::kWallDegenerate, "WALL_DEGENERATE", "a wall has zero length or a non-positive thickness"},
+    {Code::kDuplicateId, "DUPLICATE_ID", "two elements share an id"},
+    {Code::kDanglingReference, "DANGLING_REFERENCE", "an element refers to an id that does not exist"},
+    {Code::kStairHeightMismatch, "STAIR_HEIGHT_MISMATCH", "steps x riser differs from the storey height"},
+    {Code::kStairSpaceNotStairs, "STAIR_SPACE_NOT_STAIRS", "a stair's space is not of kind stairs"},
+    {Code::kStairBadStoreys, "STAIR_BAD_STOREYS", "a stair joins storeys that do not exist or are not adjacent"},
+    {Code::kStoreyBadHeight, "STOREY_BAD_HEIGHT", "a storey's height is not positive or implausible"},
+    {Code::kStoreysOverlap, "STOREYS_OVERLAP", "a storey reaches above the next one's floor"},
+    {Code::kStoreyDuplicateIndex, "STOREY_DUPLICATE_INDEX", "two storeys share an index"},
+    {Code::kGeoreferenceInvalid, "GEOREFERENCE_INVALID", "the georeference origin is out of range"},
+    {Code::kOsmMissingNode, "OSM_MISSING_NODE", "a way refers to a node the file does not contain"},
+    {Code::kOsmUnclosedRing, "OSM_UNCLOSED_RING", "member ways do not form a closed ring"},
+    {Code::kOsmMissingMember, "OSM_MISSING_MEMBER", "a relation refers to a way the file does not contain"},
+    {Code::kOsmDegenerateRing, "OSM_DEGENERATE_RING", "a ring has fewer than 3 distinct nodes or no area"},
+    {Code::kOsmRoleMismatch, "OSM_ROLE_MISMATCH", "a member's role disagrees with the ring's containment"},
+    {Code::kOsmNoBuildings, "OSM_NO_BUILDINGS", "the file has no building=* way or relation"},
+    {Code::kOsmIndoorOutlineUsed, "OSM_INDOOR_OUTLINE_USED", "no building=*; an indoor level outline was used as the shell"},
+    {Code::kOsmBadCoordinate, "OSM_BAD_COORDINATE", "a node has a missing or out-of-range coordinate"},
+    {Code::kOsmRingRepaired, "OSM_RING_REPAIRED", "an almost closed ring was closed"},
+    {Code::kOsmNestedOuter, "OSM_NESTED_OUTER", "an outer ring lies inside a hole (an island), kept as its own part"},
+    {Code::kNativeUnknownField, "NATIVE_UNKNOWN_FIELD", "a native file has a field this version does not know"},
+    {Code::kGeneratorRetry, "GENERATOR_RETRY", "the generator rejected a layout and drew another"},
+    {Code::kEvalNoGeoreference, "EVAL_NO_GEOREFERENCE", "a model is not georeferenced; frames taken as equal"},
+    {Code::kEvalStoreyUnmatched, "EVAL_STOREY_UNMATCHED", "a true storey has no predicted storey of that index"},
+    {Code::kEvalInvalidPrediction, "EVAL_INVALID_PREDICTION", "a predicted space is invalid and was scored as empty"},
+};
+}  // namespace
+
+const char* CodeName(Code code) {
+  for (const auto& c : kCodes)
+    if (c.code == code) return c.name;
+  return "UNKNOWN";
+}
+
+const char* CodeDescription(Code code) {
+  for (const auto& c : kCodes)
+    if (c.code == code) return c.description;
+  return "";
+}
+
+const std::vector<Code>& AllCodes() {
+  static const std::vector<Code> all = [] {
+    std::vector<Code> v;
+    for (const auto& c : kCodes) v.push_back(c.code);
+    std::sort(v.begin(), v.end(), [](Code a, Code b) { return int(a) < int(b); });
+    return v;
+  }();
+  return all;
+}
+
+void Report::Add(Finding f) {
+  if (sink_) sink_(f);
+  findings_.push_back(std::move(f));
+}
+
+void Report::Add(Code code, Severity severity, std::string stage, std::string element,
+                 std::string message) {
+  Add(Finding{code, severity, std::move(stage), std::move(element), std::move(message)});
+}
+
+size_t Report::Count(Code code) const {
+  return std::count_if(findings_.begin(), findings_.end(),
+                       [&](const Finding& f) { return f.code == code; });
+}
+
+size_t Report::CountSeverity(Severity s) const {
+  return std::count_if(findings_.begin(), findings_.end(),
+                       [&](const Finding& f) { return f.severity == s; });
+}
+
+void Report::Merge(const Report& other) {
+  for (const auto& f : other.findings_) Add(f);
+}
+
+}  // namespace indoorkit
