@@ -24,7 +24,10 @@ void PrintOsm(const std::string& path) {
   const OsmData d = ReadOsm(path, {}, &report);
   std::cout << path << ": OSM XML 0.6, " << d.node_count << " nodes, " << d.way_count << " ways, "
             << d.relation_count << " relations\n";
-  std::cout << d.buildings.size() << " building shell(s):\n";
+  std::cout << d.buildings.size() + d.dropped_buildings.size() << " building(s) tagged, " << d.buildings.size()
+            << " with geometry";
+  for (const auto& k : d.dropped_buildings) std::cout << "; " << k << " dropped (see findings)";
+  std::cout << ":\n";
   for (const auto& b : d.buildings) {
     const Vec2 c = b.CentroidLonLat();
     auto tag = [&](const char* k) {

@@ -16,7 +16,10 @@
 
 namespace indoorkit {
 
-void OsmReadOptions::Check() const { IK_CHECK_GE(close_gap_m, 0); }
+void OsmReadOptions::Check() const {
+  IK_CHECK_GE(close_gap_m, 0);
+  IK_CHECK_GE(min_area_m2, 0);
+}
 
 namespace {
 
@@ -268,7 +271,13 @@ Assembly AssembleRings(const std::vector<const RawWay*>& ways,
     s.pts = Resolve(*ways[i], st, report, &s.ids);
     s.role = roles[i];
     s.way = ways[i]->id;
-    if (s.pts.size() >= 2) segs.push_back(std::move(s));
+    if (s.pts.size() >= 2) {
+      segs.push_back(std::move(s));
+    } else if (report) {
+      report->Add(Code::kOsmDegenerateRing, Severity::kWarning, kStage, element,
+                  "way " + std::to_string(ways[i]->id) + " has " + std::to_string(s.pts.size()) +
+                      " usable node(s); dropped");
+    }
   }
   Assembly out;
   std::vector<bool> used(segs.size(), false);
@@ -316,10 +325,15 @@ Assembly AssembleRings(const std::vector<const RawWay*>& ways,
       pts.pop_back();
     }
     Ring ring = RemoveDuplicateVertices(pts, 0);
-    if (ring.size() < 3 || std::abs(SignedArea(ring)) < 1e-14) {
+    // Area in square metres on the local scale of the ring (degrees are not square).
+    const double m_per_deg = 111319.49;
+    const double area_m2 = ring.empty() ? 0
+        : std::abs(SignedArea(ring)) * m_per_deg * m_per_deg * std::cos(ring[0].y() * M_PI / 180);
+    if (ring.size() < 3 || area_m2 < opt.min_area_m2) {
       if (report)
         report->Add(Code::kOsmDegenerateRing, Severity::kWarning, kStage, element,
-                    "a ring has fewer than 3 distinct nodes or no area; dropped");
+                    "a ring has " + std::to_string(ring.size()) + " distinct nodes and " +
+                        FormatFixed(area_m2, 2) + " m2; dropped");
       continue;
     }
     out.rings.push_back(std::move(ring));
@@ -441,7 +455,10 @@ OsmData ReadOsmFromString(const std::string& xml, const std::string& name,
     if (!building && indoor.empty()) continue;
     const std::string element = "way:" + std::to_string(w.id);
     Assembly a = AssembleRings({&w}, {""}, st, opt, element, report);
-    if (a.rings.empty()) continue;
+    if (a.rings.empty()) {
+      if (building) data.dropped_buildings.push_back("way/" + std::to_string(w.id));
+      continue;
+    }
     Ring r = a.rings[0];
     if (SignedArea(r) < 0) std::reverse(r.begin(), r.end());
     if (building) {
@@ -476,6 +493,7 @@ OsmData ReadOsmFromString(const std::string& xml, const std::string& name,
       if (report)
         report->Add(Code::kOsmDegenerateRing, Severity::kWarning, kStage, element,
                     "no closed outer ring could be assembled; building dropped");
+      data.dropped_buildings.push_back("relation/" + std::to_string(rel.id));
       continue;
     }
     data.buildings.push_back(OsmBuilding{"relation", rel.id, rel.tags, std::move(polys), "osm"});

@@ -54,7 +54,9 @@ struct OsmDoor {
 };
 
 struct OsmData {
-  std::vector<OsmBuilding> buildings;  ///< sorted by (type, id)
+  std::vector<OsmBuilding> buildings;  ///< with geometry, sorted by (type, id)
+  /// Tagged building=* but without usable geometry ("relation/318560"); each is reported.
+  std::vector<std::string> dropped_buildings;
   std::vector<OsmIndoorPart> indoor_parts;
   std::vector<OsmDoor> doors;
   size_t node_count = 0, way_count = 0, relation_count = 0;
@@ -64,6 +66,8 @@ struct OsmData {
 struct OsmReadOptions {
   /// A way whose ends are this close (metres) is closed and reported as repaired.
   double close_gap_m = 1.0;
+  /// Rings smaller than this (slivers, single points) are dropped and reported.
+  double min_area_m2 = 1.0;
   void Check() const;
 };
 

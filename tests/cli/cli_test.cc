@@ -1,0 +1,123 @@
+// CLI golden tests: exit codes, one-line errors naming the file, atomic outputs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../test_util.h"
+
+namespace indoorkit {
+namespace {
+
+const std::string kCli = INDOORKIT_CLI_PATH;
+
+test::RunResult Cli(const std::string& args) { return test::Run(kCli + " " + args); }
+
+int Lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, VersionAndHelp) {
+  auto r = Cli("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("indoorkit 0."), std::string::npos);
+  for (const char* cmd : {"simulate", "info", "validate", "eval", "export"}) {
+    r = Cli(std::string(cmd) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("Example"), std::string::npos) << cmd << " --help has no examples";
+  }
+}
+
+TEST(Cli, UsageErrorsExitOne) {
+  EXPECT_EQ(Cli("").exit_code, 1);
+  EXPECT_EQ(Cli("frobnicate").exit_code, 1);
+  EXPECT_EQ(Cli("simulate --seed 1").exit_code, 1) << "missing -o";
+  EXPECT_EQ(Cli("simulate --style comic -o x").exit_code, 1);
+  EXPECT_EQ(Cli("eval").exit_code, 1);
+}
+
+TEST(Cli, BadInputExitsTwoWithOneLineNamingTheFile) {
+  test::TempDir dir;
+  {
+    std::ofstream(dir / "garbage.indoor.json") << "{ this is not json";
+    std::ofstream(dir / "image.indoor.json") << "\x89PNG\r\n";
+  }
+  for (const std::string& f : {dir / "garbage.indoor.json", dir / "image.indoor.json", dir / "missing.indoor.json"}) {
+    for (const char* cmd : {"info", "validate"}) {
+      const auto r = Cli(std::string(cmd) + " " + f);
+      EXPECT_EQ(r.exit_code, 2) << cmd << " " << f << ": " << r.out;
+      EXPECT_EQ(Lines(r.out), 1) << r.out;
+      EXPECT_NE(r.out.find(f), std::string::npos) << r.out;
+    }
+  }
+  const auto r = Cli("info " + test::DataPath("osm/truncated.osm"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("truncated.osm"), std::string::npos);
+}
+
+TEST(Cli, SimulateInfoValidateExportEval) {
+  test::TempDir dir;
+  auto r = Cli("simulate --seed 3 --photo-mp 0.5 -o " + (dir / "w"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* f : {"truth.indoor.json", "sheet.png", "photo.jpg", "neighbourhood.osm", "world.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / ("w/" + std::string(f)))) << f;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "w"))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "temporary file left: " << e.path();
+  r = Cli("info " + (dir / "w/truth.indoor.json"));
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("georeference"), std::string::npos);
+  r = Cli("info " + (dir / "w/neighbourhood.osm"));
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("with geometry"), std::string::npos);
+  r = Cli("validate " + (dir / "w/truth.indoor.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("valid, 0 error(s)"), std::string::npos) << r.out;
+  r = Cli("export " + (dir / "w/truth.indoor.json") + " --format geojson -o " + (dir / "m.geojson"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  r = Cli("eval " + (dir / "m.geojson") + " --truth " + (dir / "w/truth.indoor.json") + " --json " + (dir / "e.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("recall@IoU0.5     1.000"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "e.json"));
+  // Export to a directory with several formats.
+  r = Cli("export " + (dir / "w/truth.indoor.json") + " -f geojson -f native -o " + (dir / "out"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/truth.geojson"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/truth.indoor.json"));
+}
+
+TEST(Cli, ValidateFindsBrokenModelsAndExitsTwo) {
+  test::TempDir dir;
+  ASSERT_EQ(Cli("simulate --seed 5 --no-photo -o " + (dir / "w")).exit_code, 0);
+  std::ifstream in(dir / "w/truth.indoor.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  // Make the first storey overlap itself: the first space again under a new id.
+  auto& spaces = j["building"]["storeys"][0]["spaces"];
+  nlohmann::json dup = spaces[0];
+  dup["id"] = "dup";
+  spaces.push_back(dup);
+  std::ofstream(dir / "broken.indoor.json") << j.dump(1);
+  const auto r = Cli("validate " + (dir / "broken.indoor.json"));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("301 SPACES_OVERLAP"), std::string::npos) << r.out;
+}
+
+TEST(Cli, BenchmarkHarnessIsHonest) {
+  test::TempDir dir;
+  auto r = Cli("eval --seeds 1-4 --method truth --json " + (dir / "t.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("all           4   1.000   1.000  1.000"), std::string::npos) << r.out;
+  r = Cli("eval --seeds 1-4 --method half");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("all           4   0.5"), std::string::npos) << r.out;
+  r = Cli("eval --seeds 1-2 --method empty");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("all           2   0.000   0.000  0.000"), std::string::npos) << r.out;
+  EXPECT_EQ(Cli("eval --seeds 5-1").exit_code, 1);
+}
+
+}  // namespace
+}  // namespace indoorkit

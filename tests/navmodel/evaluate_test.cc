@@ -1,0 +1,156 @@
+// The evaluation harness is honest: truth scores perfectly, known damage shows as itself.
+#include "indoorkit/navmodel/evaluate.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "model_fixtures.h"
+
+namespace indoorkit {
+namespace {
+
+TEST(Hungarian, FindsTheOptimum) {
+  const std::vector<std::vector<double>> c = {{4, 1, 3}, {2, 0, 5}, {3, 2, 2}};
+  const auto a = HungarianAssign(c);
+  EXPECT_EQ(a, (std::vector<int>{1, 0, 2}));  // 1 + 2 + 2 = 5
+  const std::vector<std::vector<double>> wide = {{5, 1, 9, 9}, {1, 5, 9, 9}};
+  EXPECT_EQ(HungarianAssign(wide), (std::vector<int>{1, 0}));
+  const std::vector<std::vector<double>> tall = {{5}, {1}, {3}};
+  EXPECT_EQ(HungarianAssign(tall), (std::vector<int>{-1, 0, -1}));
+}
+
+Building Shifted(Building b, Vec2 d) {
+  auto move = [&](Ring& r) { for (auto& p : r) p += d; };
+  move(b.footprint.outer);
+  for (auto& s : b.storeys) {
+    for (auto& sp : s.spaces) move(sp.polygon.outer);
+    for (auto& o : s.openings) o.centre += d;
+  }
+  return b;
+}
+
+TEST(Evaluate, TruthAgainstItselfIsPerfect) {
+  const Building t = test::TwoRoomBuilding();
+  const EvalResult r = Evaluate(t, t);
+  EXPECT_EQ(r.spaces.recall, 1.0);
+  EXPECT_EQ(r.spaces.precision, 1.0);
+  EXPECT_NEAR(r.spaces.mean_iou, 1.0, 1e-9);
+  EXPECT_EQ(r.spaces.kind_accuracy, 1.0);
+  EXPECT_EQ(r.spaces.ref_accuracy, 1.0);
+  EXPECT_NEAR(r.boundary_rms_m, 0.0, 1e-9);
+  EXPECT_NEAR(r.centroid_error_m, 0.0, 1e-6);
+  EXPECT_NEAR(r.rotation_error_deg, 0.0, 1e-6);
+  EXPECT_EQ(r.storey_height_error_m, 0.0);
+  EXPECT_EQ(r.doors.recall, 1.0);
+  EXPECT_EQ(r.doors.precision, 1.0);
+}
+
+TEST(Evaluate, OneMetreShiftShowsAsOneMetre) {
+  const Building t = test::TwoRoomBuilding();
+  const EvalResult r = Evaluate(t, Shifted(t, {1.0, 0.0}));
+  EXPECT_NEAR(r.centroid_error_m, 1.0, 1e-6);
+  EXPECT_NEAR(r.rotation_error_deg, 0.0, 1e-6);
+  // Edges parallel to the shift stay on their lines, so the RMS is below 1 m; across-edges
+  // are 1 m off (or nearer to a neighbour's shifted edge).
+  EXPECT_GT(r.boundary_rms_m, 0.5);
+  EXPECT_LE(r.boundary_rms_m, 1.0 + 1e-9);
+  EXPECT_EQ(r.doors.recall, 0.0) << "doors 1 m off are outside the 0.5 m radius";
+  // Diagonal shift of 1 m: every edge moves 0.71 m.
+  const EvalResult d = Evaluate(t, Shifted(t, {std::sqrt(0.5), std::sqrt(0.5)}));
+  EXPECT_NEAR(d.centroid_error_m, 1.0, 1e-6);
+  EXPECT_NEAR(d.boundary_rms_m, std::sqrt(0.5), 0.15);
+}
+
+TEST(Evaluate, RotationIsMeasured) {
+  const Building t = test::TwoRoomBuilding();
+  Building p = t;
+  const Vec2 c = Centroid(t.footprint);
+  const double a = 2.0 * M_PI / 180;
+  auto rot = [&](Ring& r) {
+    for (auto& v : r) v = c + Eigen::Rotation2Dd(a) * (v - c);
+  };
+  rot(p.footprint.outer);
+  for (auto& s : p.storeys)
+    for (auto& sp : s.spaces) rot(sp.polygon.outer);
+  const EvalResult r = Evaluate(t, p);
+  EXPECT_NEAR(r.rotation_error_deg, 2.0, 0.01);
+}
+
+TEST(Evaluate, HalfTheRoomsGiveHalfTheRecall) {
+  Building t = test::TwoRoomBuilding();
+  // Twelve rooms per storey on a grid, then every second removed.
+  for (auto& s : t.storeys) {
+    s.spaces.clear();
+    s.stairs.clear();
+    for (int i = 0; i < 12; ++i)
+      s.spaces.push_back({"s" + std::to_string(s.index) + "." + std::to_string(i), SpaceKind::kRoom,
+                          {test::Rect(i % 4 * 2.5, i / 4 * 2.6, i % 4 * 2.5 + 2.4, i / 4 * 2.6 + 2.5), {}}, "", "", -1, {}, {}});
+  }
+  Building p = t;
+  for (auto& s : p.storeys) {
+    std::vector<Space> keep;
+    for (size_t i = 0; i < s.spaces.size(); i += 2) keep.push_back(s.spaces[i]);
+    s.spaces = keep;
+  }
+  const EvalResult r = Evaluate(t, p);
+  EXPECT_NEAR(r.spaces.recall, 0.5, 1e-12);
+  EXPECT_EQ(r.spaces.precision, 1.0);
+  EXPECT_NEAR(r.spaces.mean_iou, 0.5, 1e-9);
+}
+
+TEST(Evaluate, EmptyAndGarbageScoreZeroWithoutCrashing) {
+  const Building t = test::TwoRoomBuilding();
+  Building empty;
+  EvalResult r = Evaluate(t, empty);
+  EXPECT_EQ(r.spaces.recall, 0.0);
+  EXPECT_EQ(r.spaces.mean_iou, 0.0);
+  EXPECT_EQ(r.spaces.precision, 0.0);
+  EXPECT_NEAR(r.boundary_rms_m, 2.0, 1e-9) << "every sample at the cap";
+  EXPECT_TRUE(std::isnan(r.centroid_error_m));
+  Building garbage = t;
+  for (auto& s : garbage.storeys) {
+    for (auto& sp : s.spaces) sp.polygon.outer = {{0, 0}, {5, 5}, {5, 0}, {0, 5}};  // bow ties
+    s.spaces.push_back({"nan", SpaceKind::kRoom, {{{std::nan(""), 0}, {1, 0}, {1, 1}}, {}}, "", "", -1, {}, {}});
+    s.spaces.push_back({"tiny", SpaceKind::kRoom, {{{0, 0}, {1e-9, 0}, {0, 1e-9}}, {}}, "", "", -1, {}, {}});
+  }
+  Report report;
+  r = Evaluate(t, garbage, {}, &report);
+  EXPECT_EQ(r.spaces.matched, 0);
+  EXPECT_EQ(r.spaces.recall, 0.0);
+  EXPECT_GE(report.Count(Code::kEvalInvalidPrediction), 1u);
+}
+
+TEST(Evaluate, StoreyHeightAndRefs) {
+  const Building t = test::TwoRoomBuilding();
+  Building p = t;
+  p.storeys[0].height_m = 3.2;
+  p.storeys[0].spaces[0].ref = "0.02";
+  const EvalResult r = Evaluate(t, p);
+  EXPECT_NEAR(r.storey_height_error_m, 0.2, 1e-12);
+  EXPECT_NEAR(r.spaces.ref_accuracy, 0.5, 1e-12);  // one of the two refs is wrong
+}
+
+TEST(Evaluate, FramesMeetThroughWgs84) {
+  // The same building described from another origin 30 m away must still score perfectly.
+  const Building t = test::TwoRoomBuilding();
+  Building p = t;
+  const Vec2 ll = t.georeference->Wgs84FromLocal(Vec2(30, -20));
+  p.georeference = Georeference::FromOrigin(ll.y(), ll.x(), 250);
+  auto conv = [&](Ring& r) {
+    for (auto& v : r) v = p.georeference->LocalFromWgs84(t.georeference->Wgs84FromLocal(v));
+  };
+  conv(p.footprint.outer);
+  for (auto& s : p.storeys) {
+    for (auto& sp : s.spaces) conv(sp.polygon.outer);
+    for (auto& o : s.openings) o.centre = p.georeference->LocalFromWgs84(t.georeference->Wgs84FromLocal(o.centre));
+  }
+  const EvalResult r = Evaluate(t, p);
+  EXPECT_NEAR(r.spaces.mean_iou, 1.0, 1e-6);
+  EXPECT_LT(r.centroid_error_m, 0.002);
+  EXPECT_LT(r.boundary_rms_m, 0.002);
+}
+
+}  // namespace
+}  // namespace indoorkit
