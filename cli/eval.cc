@@ -13,6 +13,8 @@
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/evaluate.h"
 #include "indoorkit/navmodel/io.h"
+#include "indoorkit/navmodel/osm.h"
+#include "indoorkit/plans/plan.h"
 #include "indoorkit/samples/generator.h"
 
 namespace indoorkit::cli {
@@ -29,6 +31,7 @@ struct Method {
   const char* description;
   bool needs_photo;
   std::function<Building(const samples::World&)> predict;
+  bool one_storey = false;  ///< predicts the plan storey only: score that storey
 };
 
 const std::vector<Method>& Methods() {
@@ -63,6 +66,22 @@ const std::vector<Method>& Methods() {
          }
          return b;
        }},
+      {"plan", "indoorkit plan on the world's photo and OSM neighbourhood", true,
+       [](const samples::World& w) {
+         const OsmData osm = ReadOsmFromString(w.osm_xml, "neighbourhood.osm");
+         PlanOptions opt;
+         opt.storey = w.plan_storey;
+         Report report;
+         try {
+           return RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report).building;
+         } catch (const InputError&) {
+           Building b;  // scored as an empty prediction of the plan storey
+           b.storeys.push_back(Storey{});
+           b.storeys[0].index = w.plan_storey;
+           return b;
+         }
+       },
+       true},
       {"empty", "no spaces at all (scores zero)", false,
        [](const samples::World& w) {
          Building b = w.building;
@@ -166,6 +185,7 @@ std::function<int()> SetupEval(CLI::App* app) {
   struct Args {
     std::string pred, truth, json_out, seeds, styles = "cycle", method = "truth";
     double photo_mp = 12.0;
+    bool predicted_storeys = false;
   };
   auto a = std::make_shared<Args>();
   std::vector<std::string> names;
@@ -178,6 +198,7 @@ std::function<int()> SetupEval(CLI::App* app) {
   app->add_option("--method", a->method, "With --seeds: the predictor to benchmark")->check(CLI::IsMember(names));
   app->add_option("--photo-mp", a->photo_mp, "With --seeds: photo size for methods that read photos")->check(CLI::Range(0.3, 40.0));
   app->add_option("--json", a->json_out, "Also write the results as JSON to this file");
+  app->add_flag("--predicted-storeys", a->predicted_storeys, "Score only the true storeys the prediction has (a plan shows one)");
   std::string footer = "Metrics (DESIGN §8): space recall/precision at IoU >= 0.5 (Hungarian matching), mean IoU,\n"
                        "kind and room-number accuracy, boundary RMS (true boundaries sampled every 0.1 m, capped\n"
                        "at 2 m), footprint centroid and rotation error, storey height error, door recall within 0.5 m.\n"
@@ -193,7 +214,9 @@ std::function<int()> SetupEval(CLI::App* app) {
       Report report;
       const Building truth = ReadModel(a->truth, &report);
       const Building pred = ReadModel(a->pred, &report);
-      const EvalResult r = Evaluate(truth, pred, {}, &report);
+      EvalOptions eo;
+      eo.predicted_storeys_only = a->predicted_storeys;
+      const EvalResult r = Evaluate(truth, pred, eo, &report);
       GetConsole().Findings(report, "eval");
       PrintResult(r);
       if (!a->json_out.empty()) WriteFileAtomic(a->json_out, EvalResultToJson(r) + "\n");
@@ -223,7 +246,9 @@ std::function<int()> SetupEval(CLI::App* app) {
         const auto t1 = std::chrono::steady_clock::now();
         const Building pred = method->predict(w);
         const auto t2 = std::chrono::steady_clock::now();
-        const EvalResult r = Evaluate(w.building, pred, {}, &report);
+        EvalOptions eo;
+        eo.predicted_storeys_only = method->one_storey;
+        const EvalResult r = Evaluate(w.building, pred, eo, &report);
         const auto t3 = std::chrono::steady_clock::now();
         auto ms = [](auto x, auto y) { return std::chrono::duration<double, std::milli>(y - x).count(); };
         rows.push_back({w.style, seed, r, ms(t0, t1), ms(t1, t2), ms(t2, t3)});

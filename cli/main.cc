@@ -17,6 +17,7 @@ using namespace indoorkit::cli;
 
 int main(int argc, char** argv) {
   const std::vector<Command> commands = {
+      {"plan", "Evacuation-plan photo to a georeferenced coarse 3D model (with an OSM footprint)", SetupPlan},
       {"simulate", "Generate a world with known truth: building, plan sheet, photo, OSM neighbourhood", SetupSimulate},
       {"info", "Summarise a model (.indoor.json, .geojson) or an OSM file", SetupInfo},
       {"validate", "Check a model's invariants and list the findings with their codes", SetupValidate},

@@ -16,3 +16,6 @@ indoorkit_add_library(NAME navmodel
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS ${GeographicLib_LIBRARIES} nlohmann_json::nlohmann_json LibXml2::LibXml2 Boost::headers)
 target_include_directories(indoorkit_navmodel PRIVATE ${GeographicLib_INCLUDE_DIRS})
+# Boost.Geometry's rescale policy trips GCC 12's maybe-uninitialized analysis (a false
+# positive inside the library); silence it for this one translation unit only.
+set_source_files_properties(src/polygon_ops.cc PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

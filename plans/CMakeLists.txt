@@ -1,5 +1,8 @@
-# indoorkit::plans — evacuation-plan photo to FloorPlan (issue 3). Until its stages land the
-# target is an interface onto navmodel, so dependents can already link it.
-add_library(indoorkit_plans INTERFACE)
-add_library(indoorkit::plans ALIAS indoorkit_plans)
-target_link_libraries(indoorkit_plans INTERFACE indoorkit::navmodel)
+# indoorkit::plans — evacuation-plan photo to a georeferenced coarse model (issue 3).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
+indoorkit_add_library(NAME plans
+  SOURCES src/sheet.cc src/floorplan.cc src/match.cc src/pipeline.cc
+  HEADERS indoorkit/plans/plan.h
+  PUBLIC_DEPS indoorkit::navmodel
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc nlohmann_json::nlohmann_json)
+target_include_directories(indoorkit_plans PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -7,15 +7,12 @@ ik=build/cli/indoorkit
 sample=samples/worlds/din-rect
 out=out/demo
 mkdir -p "$out"
-echo "== the sample: $sample"
-$ik info "$sample/truth.indoor.json"
-$ik info "$sample/neighbourhood.osm"
-echo "== validate"
+echo "== the main job: the photographed plan of $sample to a georeferenced model"
+$ik plan "$sample/photo.jpg" --osm "$sample/neighbourhood.osm" --storey "$(sed -n 's/^ "plan_storey": \([0-9]*\),/\1/p' "$sample/world.json")" -o "$out"
+ls -l "$out"
+echo "== how close it is to the truth of that sample"
+$ik eval "$out/model.indoor.json" --truth "$sample/truth.indoor.json" --predicted-storeys --json "$out/eval.json"
+echo "== the truth, exported to GeoJSON, validated"
 $ik validate "$sample/truth.indoor.json" | tail -n 1
-echo "== export"
-$ik export "$sample/truth.indoor.json" --format geojson --format native -o "$out"
-echo "== evaluate the exported GeoJSON against the truth"
-$ik eval "$out/truth.geojson" --truth "$sample/truth.indoor.json" --json "$out/eval.json"
-echo "== a fresh world"
-$ik simulate --seed 42 --photo-mp 2 -o "$out/world-42"
-echo "outputs in $out/"
+$ik export "$sample/truth.indoor.json" --format geojson -o "$out/truth.geojson"
+echo "outputs in $out/: model.indoor.json, model.geojson, overlay.png, report.json, eval.json, truth.geojson"

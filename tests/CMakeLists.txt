@@ -23,3 +23,19 @@ indoorkit_add_test(NAME cli_tests LABELS unit
   SOURCES cli/cli_test.cc
   DEPS indoorkit::navmodel nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests indoorkit)
+
+indoorkit_add_test(NAME plans_tests LABELS unit
+  SOURCES plans/plan_test.cc
+  DEPS indoorkit::plans indoorkit::samples opencv_imgcodecs opencv_imgproc opencv_core)
+target_include_directories(plans_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+# The real files in ../shared/data: exits 77 (ctest: Skipped) where they are absent.
+add_executable(realdata_tests realdata/realdata_main.cc realdata/osm_real_test.cc realdata/plan_real_test.cc)
+target_link_libraries(realdata_tests PRIVATE indoorkit::navmodel indoorkit::plans opencv_imgcodecs opencv_imgproc opencv_core GTest::gtest)
+target_include_directories(realdata_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(realdata_tests PRIVATE
+  INDOORKIT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" INDOORKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INDOORKIT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+indoorkit_warnings(realdata_tests)
+add_test(NAME realdata_tests COMMAND realdata_tests)
+set_tests_properties(realdata_tests PROPERTIES LABELS "data" SKIP_RETURN_CODE 77)

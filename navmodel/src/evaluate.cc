@@ -189,6 +189,10 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   for (const auto& ts : truth.storeys) {
     const Storey* ps = pred_in.FindStorey(ts.index);
     if (!ps && truth.storeys.size() == 1 && pred_in.storeys.size() == 1) ps = &pred_in.storeys[0];
+    if (!ps && opt.predicted_storeys_only) {
+      --res.storeys_true;
+      continue;
+    }
     res.spaces.true_count += int(ts.spaces.size());
     for (const auto& sp : ts.spaces)
       if (!sp.ref.empty()) ++res.spaces.true_with_ref;

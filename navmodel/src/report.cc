@@ -64,6 +64,16 @@ const CodeInfo kCodes[] = {
     {Code::kEvalNoGeoreference, "EVAL_NO_GEOREFERENCE", "a model is not georeferenced; frames taken as equal"},
     {Code::kEvalStoreyUnmatched, "EVAL_STOREY_UNMATCHED", "a true storey has no predicted storey of that index"},
     {Code::kEvalInvalidPrediction, "EVAL_INVALID_PREDICTION", "a predicted space is invalid and was scored as empty"},
+    {Code::kPlanNoSheetQuad, "PLAN_NO_SHEET_QUAD", "no sheet outline in the photo; the whole photo is taken as the sheet"},
+    {Code::kPlanNoBuilding, "PLAN_NO_BUILDING", "no building drawing was found on the sheet"},
+    {Code::kPlanNotGeoreferenced, "PLAN_NOT_GEOREFERENCED", "no OSM building fits the plan outline; the model is not georeferenced"},
+    {Code::kPlanWallsBridged, "PLAN_WALLS_BRIDGED", "wall gaps (doors, symbols, text) were bridged"},
+    {Code::kPlanSpaceDropped, "PLAN_SPACE_DROPPED", "a region too small or outside the building was not taken as a space"},
+    {Code::kPlanNoYouAreHere, "PLAN_NO_YOU_ARE_HERE", "no you-are-here marker was found"},
+    {Code::kPlanRunnerUp, "PLAN_RUNNER_UP", "the second-best OSM building and its score"},
+    {Code::kPlanStoreyHeightAssumed, "PLAN_STOREY_HEIGHT_ASSUMED", "no stairs were counted; the default storey height is used"},
+    {Code::kPlanScaleEstimated, "PLAN_SCALE_ESTIMATED", "the plan scale was estimated from the wall thickness, not measured"},
+    {Code::kPlanCourtyard, "PLAN_COURTYARD", "a region enclosed by exterior walls was taken as a courtyard (outside)"},
 };
 }  // namespace
 

@@ -71,14 +71,6 @@ void Paint(cv::Mat1i& lab, IRect r, int from, int to) {
   }
 }
 
-bool AllEqual(const cv::Mat1i& lab, IRect r, int v) {
-  if (r.x0 < 0 || r.y0 < 0 || r.x1 > lab.cols || r.y1 > lab.rows) return false;
-  for (int y = r.y0; y < r.y1; ++y)
-    for (int x = r.x0; x < r.x1; ++x)
-      if (lab(y, x) != v) return false;
-  return true;
-}
-
 }  // namespace
 
 // ------------------------------------------------------------------ tracing
@@ -1097,8 +1089,8 @@ void LayoutMaker::MakeStorey(int index, StoreyLayout* out) {
           break;
         }
     }
-    size_t sg;
-    double t;
+    size_t sg = 0;
+    double t = 0;
     nearest_on_segs(inside, &sg, &t);
     cuts[sg].push_back(t);
     const Vec2 ab = (segs[sg].b - segs[sg].a).normalized();

@@ -119,5 +119,48 @@ TEST(Cli, BenchmarkHarnessIsHonest) {
   EXPECT_EQ(Cli("eval --seeds 5-1").exit_code, 1);
 }
 
+TEST(Cli, PlanWritesFourFilesOrNothing) {
+  test::TempDir dir;
+  ASSERT_EQ(Cli("simulate --seed 5 --photo-mp 6 -o " + (dir / "w")).exit_code, 0);
+  auto r = Cli("plan " + (dir / "w/photo.jpg") + " --osm " + (dir / "w/neighbourhood.osm") + " -o " + (dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* f : {"model.indoor.json", "model.geojson", "overlay.png", "report.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / ("out/" + std::string(f)))) << f;
+  EXPECT_NE(r.out.find("georeferenced on"), std::string::npos) << r.out;
+  // Without OSM it still extracts, and says it is not georeferenced.
+  r = Cli("plan " + (dir / "w/photo.jpg") + " -o " + (dir / "out2"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("NOT georeferenced"), std::string::npos) << r.out;
+
+  // Bad input: one line naming the file, exit 2, no output directory content.
+  {
+    std::ofstream(dir / "text.jpg") << "not an image at all";
+    std::ofstream(dir / "empty.osm") << "<?xml version=\"1.0\"?><osm version=\"0.6\"></osm>";
+    std::ifstream in(dir / "w/photo.jpg", std::ios::binary);
+    std::string jpg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir / "cut.jpg", std::ios::binary) << jpg.substr(0, jpg.size() / 3);
+  }
+  struct Case {
+    std::string args, names;
+  };
+  const std::vector<Case> cases = {
+      {(dir / "text.jpg") + " --osm " + (dir / "w/neighbourhood.osm"), dir / "text.jpg"},
+      {(dir / "cut.jpg") + " --osm " + (dir / "w/neighbourhood.osm"), dir / "cut.jpg"},
+      {(dir / "w/photo.jpg") + " --osm " + (dir / "empty.osm"), dir / "empty.osm"},
+      {(dir / "w/photo.jpg") + " --osm " + (dir / "w/neighbourhood.osm") + " --near 10.0,10.0", "m away"},
+      {(dir / "w/sheet.png") + " --osm " + test::DataPath("osm/truncated.osm"), "truncated.osm"},
+      {(dir / "nope.jpg"), dir / "nope.jpg"},
+  };
+  for (const auto& c : cases) {
+    const std::string out = dir / "bad";
+    r = Cli("plan " + c.args + " -o " + out);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.out;
+    EXPECT_EQ(Lines(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find(c.names), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "partial output for " << c.args;
+  }
+  EXPECT_EQ(Cli("plan " + (dir / "w/photo.jpg") + " --near 1,2 -o x").exit_code, 1) << "--near needs --osm";
+}
+
 }  // namespace
 }  // namespace indoorkit

@@ -86,7 +86,9 @@ TEST_P(EveryShape, TruthIsValidAndRealistic) {
       }
       for (const auto& st : s.stairs) EXPECT_NEAR(st.steps * st.riser_m, s.height_m, 1e-9);
     }
-    if (b.storeys.size() > 1) EXPECT_FALSE(b.storeys[0].stairs.empty());
+    if (b.storeys.size() > 1) {
+      EXPECT_FALSE(b.storeys[0].stairs.empty());
+    }
   }
 }
 

@@ -17,6 +17,8 @@ struct EvalOptions {
   double boundary_step_m = 0.1;        ///< sampling of the true boundaries
   double boundary_cap_m = 2.0;         ///< distances are capped here
   double door_radius_m = 0.5;          ///< a door matches within this distance
+  /// Score only the true storeys the prediction has (a plan shows one storey).
+  bool predicted_storeys_only = false;
   void Check() const;
 };
 

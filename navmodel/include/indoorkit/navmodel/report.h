@@ -19,7 +19,7 @@ const char* SeverityName(Severity s);
 /// Stable numeric codes. Never renumber; add new ones at the end of their range.
 /// 1xx ring, 2xx polygon, 3xx space layout, 4xx openings, 5xx ids and references,
 /// 6xx stairs, 7xx storeys, 8xx georeference, 10xx OSM input, 11xx native file,
-/// 12xx generator, 13xx evaluation.
+/// 12xx generator, 13xx evaluation, 14xx plan pipeline.
 enum class Code : int {
   kRingTooFewPoints = 101,
   kRingDuplicatePoints = 102,
@@ -64,6 +64,16 @@ enum class Code : int {
   kEvalNoGeoreference = 1301,
   kEvalStoreyUnmatched = 1302,
   kEvalInvalidPrediction = 1303,
+  kPlanNoSheetQuad = 1401,
+  kPlanNoBuilding = 1402,
+  kPlanNotGeoreferenced = 1403,
+  kPlanWallsBridged = 1404,
+  kPlanSpaceDropped = 1405,
+  kPlanNoYouAreHere = 1406,
+  kPlanRunnerUp = 1407,
+  kPlanStoreyHeightAssumed = 1408,
+  kPlanScaleEstimated = 1409,
+  kPlanCourtyard = 1410,
 };
 
 /// Short stable name of a code ("RING_SELF_INTERSECTION"); "UNKNOWN" if not in the catalogue.

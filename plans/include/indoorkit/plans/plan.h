@@ -1,0 +1,91 @@
+#pragma once
+/// \brief Evacuation-plan photo to a georeferenced coarse 3D model (DESIGN §1, §5).
+///
+/// Stages (each with its options and findings, each visible in the overlay or the report):
+/// find and rectify the sheet (lens distortion estimated from the sheet's straight edges,
+/// perspective from its corners, aspect from the camera geometry), enhance (white balance,
+/// flat field) and binarize, segment the signal colours, bridge the walls hidden by door gaps,
+/// symbols and text (skeleton end points prolonged), extract spaces and tell corridors from
+/// rooms, find the "you are here" marker, match the plan outline to an OSM footprint
+/// (similarity: scale, rotation, translation), extrude.
+/// \code
+///   indoorkit::PlanOptions opt;
+///   indoorkit::OsmData osm = indoorkit::ReadOsm("city.osm");
+///   indoorkit::PlanResult r = indoorkit::RunPlanPipeline(photo_bytes, "photo.jpg", &osm, opt, &report);
+///   indoorkit::WriteBuilding(r.building, "model.indoor.json");
+/// \endcode
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "indoorkit/navmodel/model.h"
+#include "indoorkit/navmodel/osm.h"
+#include "indoorkit/navmodel/report.h"
+
+namespace indoorkit {
+
+struct SheetOptions {
+  int work_long_side_px = 1000;    ///< detection runs on a copy this large
+  int rectified_long_side_px = 3000;
+  double min_sheet_fraction = 0.08;  ///< of the photo's area, for a quadrilateral to count
+  bool estimate_distortion = true;
+  void Check() const;
+};
+
+struct ExtractOptions {
+  double dark_threshold = 0.72;        ///< of the paper brightness, after flat-fielding
+  double colour_saturation_min = 0.35; ///< signal colours (symbols, escape routes)
+  double exterior_wall_m = 0.4;        ///< prior for the first scale estimate
+  double max_bridge_gap_m = 1.5;       ///< door gaps, symbols over walls
+  double min_space_area_m2 = 1.2;
+  double corridor_elongation = 4.5;    ///< area / width^2 above which a space is a corridor
+  void Check() const;
+};
+
+struct GeorefOptions {
+  std::string building_id;             ///< "way/123": only this building
+  std::optional<double> near_lat_deg, near_lon_deg;  ///< only the building at/near this point
+  double near_max_distance_m = 50;
+  double min_iou = 0.6;                ///< below: no building fits
+  double scale_prior_sigma = 0.3;      ///< log-scale spread of the plan-scale prior
+  int icp_iterations = 30;
+  void Check() const;
+};
+
+struct PlanOptions {
+  SheetOptions sheet;
+  ExtractOptions extract;
+  GeorefOptions georef;
+  int storey = 0;
+  double storey_height_m = 3.0;        ///< used when no stairs are counted
+  double riser_m = 0.17;
+  /// Without OSM: metres per rectified-sheet pixel (0 = unknown: the model is in pixels/100).
+  double scale_m_per_px = 0;
+  void Check() const;
+};
+
+struct PlanStageTiming {
+  std::string stage;
+  double ms = 0;
+};
+
+struct PlanResult {
+  Building building;
+  bool georeferenced = false;
+  std::string osm_building;            ///< key of the matched building
+  double match_iou = 0, match_residual_m = 0;
+  std::string runner_up;               ///< the second-best building and its score
+  double runner_up_score = 0;
+  double scale_m_per_px = 0;           ///< of the rectified sheet
+  std::vector<PlanStageTiming> timings;
+  std::vector<uint8_t> overlay_png;
+  std::string report_json;             ///< stages, residuals, timings, findings
+};
+
+/// Throws ParseError / UnsupportedFormatError for unreadable images (naming `name`), and
+/// InputError when no plan is found or no building fits (and OSM was given).
+PlanResult RunPlanPipeline(const std::vector<uint8_t>& image_bytes, const std::string& name,
+                           const OsmData* osm, const PlanOptions& options, Report* report = nullptr);
+
+}  // namespace indoorkit

@@ -1,0 +1,527 @@
+// Stages 2-5: enhancement, binarization, signal colours, wall bridging, spaces.
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "indoorkit/navmodel/error.h"
+#include "stages.h"
+
+namespace indoorkit::plans {
+
+}  // namespace indoorkit::plans
+
+namespace indoorkit {
+void ExtractOptions::Check() const {
+  IK_CHECK(dark_threshold > 0 && dark_threshold < 1);
+  IK_CHECK(colour_saturation_min > 0 && colour_saturation_min < 1);
+  IK_CHECK_GT(exterior_wall_m, 0);
+  IK_CHECK_GT(max_bridge_gap_m, 0);
+  IK_CHECK_GE(min_space_area_m2, 0);
+  IK_CHECK_GT(corridor_elongation, 1);
+}
+
+}  // namespace indoorkit
+
+namespace indoorkit::plans {
+
+Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
+  opt.Check();
+  Enhanced e;
+  // White balance: the paper (bright pixels) becomes neutral.
+  cv::Mat1b g0;
+  cv::cvtColor(img, g0, cv::COLOR_BGR2GRAY);
+  cv::Mat hist;
+  {
+    int hs = 256;
+    float range[] = {0, 256};
+    const float* ranges = range;
+    int ch = 0;
+    cv::calcHist(&g0, 1, &ch, cv::Mat(), hist, 1, &hs, &ranges);
+  }
+  double cum = 0, total = double(g0.total());
+  int p80 = 255;
+  for (int i = 0; i < 256; ++i) {
+    cum += hist.at<float>(i);
+    if (cum >= 0.8 * total) { p80 = i; break; }
+  }
+  cv::Mat1b bright = g0 >= p80;
+  const cv::Scalar paper = cv::mean(img, bright);
+  std::vector<cv::Mat1b> ch;
+  cv::split(img, ch);
+  for (int c = 0; c < 3; ++c) ch[size_t(c)].convertTo(ch[size_t(c)], CV_8U, 235.0 / std::max(1.0, paper[c]));
+  cv::merge(ch, e.balanced);
+  // Flat field (a Wallis-like local normalisation): divide by the local paper brightness.
+  cv::Mat1b g;
+  cv::cvtColor(e.balanced, g, cv::COLOR_BGR2GRAY);
+  const int k = std::max(15, std::max(g.cols, g.rows) / 100) | 1;
+  cv::Mat1b bg_small, gs;
+  cv::resize(g, gs, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+  cv::dilate(gs, bg_small, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k / 4 * 2 + 1, k / 4 * 2 + 1)));
+  cv::GaussianBlur(bg_small, bg_small, cv::Size(0, 0), k / 4.0);
+  cv::Mat1b bg;
+  cv::resize(bg_small, bg, g.size(), 0, 0, cv::INTER_LINEAR);
+  cv::Mat1f gf, bgf;
+  g.convertTo(gf, CV_32F);
+  bg.convertTo(bgf, CV_32F);
+  cv::Mat1f norm = gf / cv::max(bgf, 30.0f) * 255.0f;
+  norm.convertTo(e.gray, CV_8U);
+  // Signal colours: saturated and not dark.
+  cv::Mat3b hsv;
+  cv::cvtColor(e.balanced, hsv, cv::COLOR_BGR2HSV);
+  std::vector<cv::Mat1b> hch;
+  cv::split(hsv, hch);
+  e.colour = (hch[1] > opt.colour_saturation_min * 255) & (hch[2] > 70);
+  cv::morphologyEx(e.colour, e.colour, cv::MORPH_OPEN, cv::Mat());
+  cv::dilate(e.colour, e.colour, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+  // Ink: dark in absolute terms, or a thin line darker than its surroundings (black top-hat),
+  // which keeps thin partitions that blur and JPEG leave only half dark; 1-pixel breaks are
+  // healed.
+  cv::Mat1b blackhat;
+  cv::morphologyEx(e.gray, blackhat, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9)));
+  e.dark = ((e.gray < opt.dark_threshold * 255) | (blackhat > 40)) & ~e.colour;
+  cv::morphologyEx(e.dark, e.dark, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  e.dark &= ~e.colour;
+  return e;
+}
+
+PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
+  opt.Check();
+  PlanRegion pr;
+  // The plan drawing: the densest ink structure not touching the sheet border (frames,
+  // edges), found on a copy where gaps of about a metre are closed.
+  const int long_side = std::max(e.dark.cols, e.dark.rows);
+  const int kc0 = std::max(5, int(0.012 * long_side)) | 1;
+  cv::Mat1b closed0;
+  cv::morphologyEx(e.dark, closed0, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kc0, kc0)));
+  cv::Mat1i labels, stats;
+  cv::Mat cents;
+  const int nl = cv::connectedComponentsWithStats(closed0, labels, stats, cents, 8, CV_32S);
+  std::vector<int> ink(size_t(nl), 0);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x)
+      if (e.dark(y, x)) ++ink[size_t(labels(y, x))];
+  const int margin = int(0.01 * long_side);
+  int main = 0;
+  for (int i = 1; i < nl; ++i) {
+    const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+    if (bb.x <= margin || bb.y <= margin || bb.br().x >= labels.cols - margin || bb.br().y >= labels.rows - margin) continue;
+    if (!main || ink[size_t(i)] > ink[size_t(main)]) main = i;
+  }
+  if (main == 0 || ink[size_t(main)] < 0.001 * e.dark.total()) throw InputError("no plan drawing found on the sheet");
+  pr.box = cv::Rect(stats(main, cv::CC_STAT_LEFT), stats(main, cv::CC_STAT_TOP), stats(main, cv::CC_STAT_WIDTH),
+                    stats(main, cv::CC_STAT_HEIGHT));
+  if (pr.box.width < 0.08 * e.dark.cols && pr.box.height < 0.08 * e.dark.rows)
+    throw InputError("no plan drawing found on the sheet (the largest drawing is too small)");
+  pr.region = labels == main;
+  pr.raw = e.dark & pr.region;
+  // Scale prior: the thickest strokes are exterior walls.
+  cv::Mat1f dt;
+  cv::distanceTransform(pr.raw, dt, cv::DIST_L2, 3);
+  std::vector<float> vals;
+  for (int y = 0; y < dt.rows; y += 2)
+    for (int x = 0; x < dt.cols; x += 2)
+      if (dt(y, x) > 0) vals.push_back(dt(y, x));
+  std::sort(vals.begin(), vals.end());
+  const double half_thick = vals.empty() ? 3 : vals[size_t(0.985 * (vals.size() - 1))];
+  pr.exterior_wall_px = std::max(3.0, 2 * half_thick);
+  pr.px_per_m_estimate = pr.exterior_wall_px / opt.exterior_wall_m;
+  // The first footprint guess: the region closed over about 2.5 m (exits, rows of windows),
+  // its outer contour.
+  {
+    const int k = std::clamp(int(2.5 * pr.px_per_m_estimate), int(0.02 * long_side), int(0.06 * long_side)) | 1;
+    cv::Mat1b closed;
+    cv::morphologyEx(pr.region, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+    std::vector<std::vector<cv::Point>> cs;
+    cv::findContours(closed, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    size_t best = 0;
+    for (size_t i = 0; i < cs.size(); ++i)
+      if (cv::contourArea(cs[i]) > cv::contourArea(cs[best])) best = i;
+    pr.outline = cs[best];
+  }
+  return pr;
+}
+
+FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
+                             Report* report) {
+  opt.Check();
+  FloorPlanPx fp;
+  fp.plan_box = pr.box;
+  fp.px_per_m_estimate = pr.px_per_m_estimate;
+  const double s = px_per_m > 0 ? px_per_m : pr.px_per_m_estimate;
+  const double ext_px = std::max(3.0, std::min(pr.exterior_wall_px, 0.6 * s));
+  const cv::Mat1b& raw = pr.raw;
+  cv::Mat1f dt;
+  // Walls: ink components at least a metre long (glyphs, sign remnants and specks go).
+  cv::Mat1b walls = cv::Mat1b::zeros(raw.size());
+  {
+    cv::Mat1i wl, ws;
+    cv::Mat wc;
+    const int wn = cv::connectedComponentsWithStats(raw, wl, ws, wc, 8, CV_32S);
+    // The wall network is the largest ink structure; other pieces count when they are long
+    // (a wall between two door gaps), not when they are glyph-sized (labels, sign remnants).
+    int largest = 0;
+    for (int i = 1; i < wn; ++i)
+      if (!largest || ws(i, cv::CC_STAT_AREA) > ws(largest, cv::CC_STAT_AREA)) largest = i;
+    std::vector<uchar> keep(size_t(wn), 0);
+    for (int i = 1; i < wn; ++i)
+      keep[size_t(i)] = i == largest || std::max(ws(i, cv::CC_STAT_WIDTH), ws(i, cv::CC_STAT_HEIGHT)) >= 2.5 * s;
+    for (int y = 0; y < wl.rows; ++y)
+      for (int x = 0; x < wl.cols; ++x)
+        if (keep[size_t(wl(y, x))]) walls(y, x) = 255;
+  }
+  cv::distanceTransform(walls, dt, cv::DIST_L2, 3);
+
+  // The building's interior: close the outline across exits and windows, fill.
+  // A 3 m closing bridges exits and rows of windows; courtyards are far wider and stay open
+  // in the space stage below.
+  const int kc = std::max(3, int(std::lround(3.0 * s))) | 1;
+  cv::Mat1b closed;
+  cv::morphologyEx(walls, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kc, kc)));
+  {
+    std::vector<std::vector<cv::Point>> cs;
+    cv::findContours(closed, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    size_t best = 0;
+    for (size_t i = 0; i < cs.size(); ++i)
+      if (cv::contourArea(cs[i]) > cv::contourArea(cs[best])) best = i;
+    if (cs.empty()) throw InputError("no building outline found on the sheet");
+    fp.outline = cs[best];
+    fp.inside = cv::Mat1b::zeros(walls.size());
+    cv::drawContours(fp.inside, cs, int(best), 255, cv::FILLED);
+  }
+
+  // Bridging, first along the drawing's axes: a gap shorter than the limit between two wall
+  // pieces on one line (a door, a sign hung over the wall) is closed.
+  const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
+  cv::Mat1b bridges_h, bridges_v;  // kept apart: a door gap is a thin run along one axis
+  {
+    cv::Mat1b h, v;
+    cv::morphologyEx(walls, h, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(max_gap_px, 1)));
+    cv::morphologyEx(walls, v, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, max_gap_px)));
+    bridges_h = h & ~walls;
+    bridges_v = v & ~walls;
+    fp.bridges = bridges_h | bridges_v;
+  }
+  // Then skeleton end points prolonged across what remains.
+  cv::Mat1b skel;
+  const cv::Mat1b closed_walls = walls | fp.bridges;
+  {
+    // Thinning is iterative and slow: only over the plan's box.
+    const cv::Rect roi = (pr.box + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, walls.cols, walls.rows);
+    skel = cv::Mat1b::zeros(walls.size());
+    cv::Mat1b part;
+    cv::ximgproc::thinning(closed_walls(roi), part, cv::ximgproc::THINNING_ZHANGSUEN);
+    part.copyTo(skel(roi));
+  }
+  const int max_gap = max_gap_px;
+  int bridged = 0;
+  auto skel_at = [&](int x, int y) { return x >= 0 && y >= 0 && x < skel.cols && y < skel.rows && skel(y, x); };
+  for (int y = 1; y + 1 < skel.rows; ++y)
+    for (int x = 1; x + 1 < skel.cols; ++x) {
+      if (!skel(y, x)) continue;
+      int nb = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) nb += (dx || dy) && skel(y + dy, x + dx);
+      if (nb != 1) continue;
+      // Walk back along the branch for a direction; a short branch that meets a junction
+      // is a spur of a thick corner, not a wall end.
+      cv::Point p(x, y), prev(-1, -1);
+      const int back = std::max(6, int(0.5 * s));
+      int steps = 0;
+      bool junction = false;
+      for (; steps < back; ++steps) {
+        cv::Point next(-1, -1);
+        int count = 0;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (!dx && !dy) continue;
+            const cv::Point q(p.x + dx, p.y + dy);
+            if (q == prev || !skel_at(q.x, q.y)) continue;
+            ++count;
+            next = q;
+          }
+        if (count != 1) { junction = count > 1; break; }
+        prev = p;
+        p = next;
+      }
+      if (steps < 3 || (junction && steps < 0.8 * ext_px)) continue;
+      cv::Point2d d(x - p.x, y - p.y);
+      d /= std::hypot(d.x, d.y);
+      // Only along the plan's axes (rectilinear drawings).
+      const double ang = std::fmod(std::abs(std::atan2(d.y, d.x)) * 180 / M_PI, 90.0);
+      if (ang > 12 && ang < 78) continue;
+      if (ang <= 12) d = cv::Point2d(d.x > 0 ? 1 : -1, 0); else d = cv::Point2d(0, d.y > 0 ? 1 : -1);
+      // March: leave the own wall, then find the next wall within the gap.
+      cv::Point2d q(x, y);
+      int i = 0;
+      while (i < max_gap * 2) {
+        q += d;
+        ++i;
+        const int qx = int(std::lround(q.x)), qy = int(std::lround(q.y));
+        if (qx < 0 || qy < 0 || qx >= walls.cols || qy >= walls.rows) break;
+        if (!closed_walls(qy, qx)) break;
+      }
+      int gap = 0;
+      bool hit = false;
+      cv::Point end;
+      while (gap <= max_gap) {
+        q += d;
+        ++gap;
+        const int qx = int(std::lround(q.x)), qy = int(std::lround(q.y));
+        if (qx < 0 || qy < 0 || qx >= walls.cols || qy >= walls.rows || !fp.inside(qy, qx)) break;
+        if (closed_walls(qy, qx)) {
+          hit = true;
+          end = cv::Point(qx, qy);
+          break;
+        }
+      }
+      if (!hit || gap < 2) continue;
+      const int th = std::max(2, int(std::lround(2 * dt(y, x))));
+      cv::line(fp.bridges, cv::Point(x, y), end, 255, th);
+      ++bridged;
+    }
+  if (report && bridged)
+    report->Add(Code::kPlanWallsBridged, Severity::kInfo, "bridge", "",
+                std::to_string(bridged) + " wall gaps bridged (max " + std::to_string(max_gap) + " px)");
+  fp.walls = walls;
+
+  // Stairs: the axis closing fills flights of parallel tread lines into blocks. Count the
+  // treads of each block (peaks of the ink profile along the run), then give the block back to
+  // the free space so that the staircase is one space.
+  cv::Mat1b stair_free = cv::Mat1b::zeros(walls.size());
+  {
+    cv::Mat1i bl, bs;
+    cv::Mat bc;
+    const int bn = cv::connectedComponentsWithStats(fp.bridges, bl, bs, bc, 8, CV_32S);
+    cv::Mat1b thick_walls;
+    cv::morphologyEx(walls, thick_walls, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+    for (int i = 1; i < bn; ++i) {
+      const cv::Rect box(bs(i, cv::CC_STAT_LEFT), bs(i, cv::CC_STAT_TOP), bs(i, cv::CC_STAT_WIDTH), bs(i, cv::CC_STAT_HEIGHT));
+      if (bs(i, cv::CC_STAT_AREA) < 1.8 * s * s || std::min(box.width, box.height) < 0.8 * s) continue;
+      // Profiles of thin ink across both axes; treads give a regular comb on one of them.
+      const cv::Mat1b ink = walls(box) & ~thick_walls(box);
+      int best_lines = 0;
+      double best_spacing = 0;
+      bool run_x = true;
+      for (int axis = 0; axis < 2; ++axis) {
+        cv::Mat1f prof;
+        cv::reduce(ink, prof, axis == 0 ? 0 : 1, cv::REDUCE_SUM, CV_32F);
+        prof = prof.reshape(1, 1);
+        double maxv;
+        cv::minMaxLoc(prof, nullptr, &maxv);
+        if (maxv <= 0) continue;
+        int lines = 0;
+        bool up = false;
+        std::vector<int> at;
+        for (int k = 0; k < prof.cols; ++k) {
+          const bool on = prof(0, k) > 0.45 * maxv;
+          if (on && !up) {
+            ++lines;
+            at.push_back(k);
+          }
+          up = on;
+        }
+        if (lines < 6) continue;
+        std::vector<int> gaps;
+        for (size_t k = 1; k < at.size(); ++k) gaps.push_back(at[k] - at[k - 1]);
+        std::sort(gaps.begin(), gaps.end());
+        const double spacing_m = gaps[gaps.size() / 2] / s;
+        if (spacing_m < 0.18 || spacing_m > 0.40) continue;  // not treads
+        // Treads are regular: the middle half of the spacings within 30 % of the median.
+        const double q1 = gaps[gaps.size() / 4], q3 = gaps[3 * gaps.size() / 4];
+        if (q3 - q1 > 0.3 * gaps[gaps.size() / 2]) continue;
+        if (lines > best_lines) {
+          best_lines = lines;
+          best_spacing = spacing_m;
+          run_x = axis == 0;
+        }
+      }
+      if (best_lines < 4) continue;
+      (void)best_spacing;
+      // Two flights side by side (a dog-leg stair) when the block is wider than one flight.
+      const double across_m = (run_x ? box.height : box.width) / s;
+      FloorPlanPx::StairPx st;
+      st.box = box;
+      st.steps = (best_lines - 1) * (across_m > 1.8 ? 2 : 1);
+      fp.stairs.push_back(st);
+      cv::Mat1b give = cv::Mat1b::zeros(walls.size());
+      give(box).setTo(255);
+      stair_free |= give & ~thick_walls;
+    }
+  }
+
+  // Spaces: free regions inside the outline.
+  cv::Mat1b solid = (walls | fp.bridges) & ~stair_free;
+  cv::Mat1b free_mask = fp.inside & ~solid;
+  cv::Mat1i sl, ss;
+  cv::Mat sc;
+  const int n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+  const double min_area_px = opt.min_space_area_m2 * s * s;
+  // Local wall thickness, to tell courtyards (all exterior walls around) from rooms.
+  cv::Mat1f thick;
+  cv::dilate(dt, thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(int(ext_px) | 1, int(ext_px) | 1)));
+  int dropped = 0, courtyards = 0;
+  std::vector<int> space_of(size_t(n), -1);
+  for (int i = 1; i < n; ++i) {
+    const int area = ss(i, cv::CC_STAT_AREA);
+    if (area < min_area_px) {
+      dropped += area > 0.2 * min_area_px;
+      continue;
+    }
+    const cv::Rect box(ss(i, cv::CC_STAT_LEFT), ss(i, cv::CC_STAT_TOP), ss(i, cv::CC_STAT_WIDTH), ss(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect pad = (box + cv::Size(6, 6) - cv::Point(3, 3)) & cv::Rect(0, 0, sl.cols, sl.rows);
+    cv::Mat1b m = sl(pad) == i;
+    cv::Mat1b ring;
+    cv::dilate(m, ring, cv::Mat(), cv::Point(-1, -1), 2);
+    ring &= ~m;
+    double thick_px = 0, ring_n = 0;
+    for (int y = 0; y < ring.rows; ++y)
+      for (int x = 0; x < ring.cols; ++x)
+        if (ring(y, x) && walls(pad.y + y, pad.x + x)) {
+          ring_n += 1;
+          thick_px += thick(pad.y + y, pad.x + x) * 2 > 0.7 * ext_px;
+        }
+    // A courtyard is enclosed by exterior walls and empty: no labels, signs or routes in it.
+    const double ink_inside = double(cv::countNonZero((e.dark(pad) | e.colour(pad)) & m)) +
+                              double(cv::countNonZero(raw(pad) & ~m & ~walls(pad)));
+    if (ring_n > 0 && thick_px / ring_n > 0.93 && area > 20 * min_area_px && ink_inside < 0.004 * area) {
+      ++courtyards;
+      continue;
+    }
+    cv::Mat1f mdt;
+    cv::distanceTransform(m, mdt, cv::DIST_L2, 3);
+    double maxv;
+    cv::minMaxLoc(mdt, nullptr, &maxv);
+    FloorPlanPx::SpacePx sp;
+    sp.area_px = area;
+    sp.width_px = 2 * maxv;
+    std::vector<std::vector<cv::Point>> cs;
+    std::vector<cv::Vec4i> hier;
+    cv::findContours(m, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, pad.tl());
+    for (size_t c = 0; c < cs.size(); ++c) {
+      if (hier[c][3] >= 0 && cv::contourArea(cs[c]) < min_area_px * 0.5) continue;  // specks
+      std::vector<cv::Point> a;
+      cv::approxPolyDP(cs[c], a, 1.2, true);
+      if (a.size() < 3) continue;
+      if (hier[c][3] < 0) sp.rings.insert(sp.rings.begin(), a);
+      else sp.rings.push_back(a);
+    }
+    if (sp.rings.empty()) continue;
+    sp.kind = sp.area_px / (sp.width_px * sp.width_px) > opt.corridor_elongation ? SpaceKind::kCorridor : SpaceKind::kRoom;
+    for (auto& st : fp.stairs) {
+      const cv::Point c(st.box.x + st.box.width / 2, st.box.y + st.box.height / 2);
+      if (sl(c.y, c.x) == i) {
+        sp.kind = SpaceKind::kStairs;
+        st.space = int(fp.spaces.size());
+      }
+    }
+    space_of[size_t(i)] = int(fp.spaces.size());
+    fp.spaces.push_back(std::move(sp));
+  }
+  if (report && dropped)
+    report->Add(Code::kPlanSpaceDropped, Severity::kInfo, "spaces", "",
+                std::to_string(dropped) + " regions below " + std::to_string(opt.min_space_area_m2) + " m2 not taken as spaces");
+  if (report && courtyards)
+    report->Add(Code::kPlanCourtyard, Severity::kInfo, "spaces", "", std::to_string(courtyards) + " courtyard(s)");
+
+  // Doors: the bridged gaps between two spaces; exits where a gap to the outside carries an
+  // escape route (green) across it.
+  {
+    cv::Mat1i dl, ds;
+    cv::Mat dc;
+    // Gaps along the horizontal walls and along the vertical ones, each a thin run.
+    cv::Mat1b gaps_h = bridges_h & ~stair_free, gaps_v = bridges_v & ~stair_free;
+    cv::morphologyEx(gaps_h, gaps_h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 1)));
+    cv::morphologyEx(gaps_v, gaps_v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, 3)));
+    cv::Mat1b gaps = gaps_h | gaps_v;
+    const int dn = cv::connectedComponentsWithStats(gaps, dl, ds, dc, 4, CV_32S);
+    auto space_at = [&](const cv::Point2d& p) -> int {
+      const int x = int(std::lround(p.x)), y = int(std::lround(p.y));
+      if (x < 0 || y < 0 || x >= sl.cols || y >= sl.rows) return -2;
+      if (!fp.inside(y, x)) return -2;  // outside
+      return space_of[size_t(sl(y, x))];
+    };
+    for (int i = 1; i < dn; ++i) {
+      const int w = ds(i, cv::CC_STAT_WIDTH), h = ds(i, cv::CC_STAT_HEIGHT);
+      const double len = std::max(w, h), th = std::min(w, h);
+      const double width_m = len / s;
+      if (width_m < 0.55 || width_m > 1.7 || th > 0.7 * s || th > 0.6 * len) continue;
+      const cv::Point2d c(ds(i, cv::CC_STAT_LEFT) + w / 2.0, ds(i, cv::CC_STAT_TOP) + h / 2.0);
+      // A sign hung over the wall is not a door: the gap was colour.
+      const cv::Rect gap_box(ds(i, cv::CC_STAT_LEFT), ds(i, cv::CC_STAT_TOP), w, h);
+      const bool under_sign = cv::countNonZero(e.colour(gap_box)) > 0.3 * gap_box.area();
+      const cv::Point2d n = w >= h ? cv::Point2d(0, 1) : cv::Point2d(1, 0);  // across the wall
+      int a = -1, b = -1;
+      for (double off = th / 2 + 2; off < th / 2 + 0.4 * s && (a == -1 || b == -1); off += 1) {
+        if (a == -1) a = space_at(c + n * off);
+        if (b == -1) b = space_at(c - n * off);
+      }
+      FloorPlanPx::DoorPx d;
+      d.centre = c;
+      d.width_px = len;
+      if (a >= 0 && b >= 0 && a != b) {
+        if (under_sign) continue;
+        d.space_a = a;
+        d.space_b = b;
+      } else if ((a >= 0 && b == -2) || (b >= 0 && a == -2)) {
+        const cv::Rect area = (cv::Rect(int(c.x - len / 2), int(c.y - len / 2), int(len), int(len))) & cv::Rect(0, 0, sl.cols, sl.rows);
+        if (cv::countNonZero(e.colour(area)) < 0.02 * area.area()) continue;  // a window
+        d.space_a = a >= 0 ? a : b;
+        d.exit = true;
+      } else {
+        continue;
+      }
+      fp.doors.push_back(d);
+    }
+  }
+
+  // You are here: a red blob that is not a square sign.
+  {
+    cv::Mat3b hsv;
+    cv::cvtColor(e.balanced, hsv, cv::COLOR_BGR2HSV);
+    cv::Mat1b red;
+    cv::inRange(hsv, cv::Scalar(0, 110, 80), cv::Scalar(8, 255, 255), red);
+    cv::Mat1b red2;
+    cv::inRange(hsv, cv::Scalar(172, 110, 80), cv::Scalar(180, 255, 255), red2);
+    red |= red2;
+    red &= fp.inside;
+    cv::Mat1i rl, rs;
+    cv::Mat rc;
+    const int rn = cv::connectedComponentsWithStats(red, rl, rs, rc, 8, CV_32S);
+    double best = 0;
+    for (int i = 1; i < rn; ++i) {
+      const int a = rs(i, cv::CC_STAT_AREA);
+      const int w = rs(i, cv::CC_STAT_WIDTH), h = rs(i, cv::CC_STAT_HEIGHT);
+      if (a < 0.04 * s * s || w > 3 * s || h > 3 * s) continue;
+      const double fill = double(a) / (w * h);
+      // Circles fill 0.785 of their box, a circle with a wedge less; signs near 1 (minus the
+      // white pictogram, which leaves holes).
+      const cv::Rect box(rs(i, cv::CC_STAT_LEFT), rs(i, cv::CC_STAT_TOP), w, h);
+      cv::Mat1b m = rl(box) == i;
+      {
+        // Fill the white centre dot: the marker's centre is the largest inscribed circle.
+        std::vector<std::vector<cv::Point>> cs;
+        cv::Mat1b tmp = m.clone();
+        cv::findContours(tmp, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+        cv::drawContours(m, cs, -1, 255, cv::FILLED);
+      }
+      cv::Mat1f mdt;
+      cv::distanceTransform(m, mdt, cv::DIST_L2, 3);
+      double maxv;
+      cv::Point at;
+      cv::minMaxLoc(mdt, nullptr, &maxv, nullptr, &at);
+      const double score = (fill < 0.8 ? 1.0 : 0.2) * a;
+      if (fill < 0.82 && score > best) {
+        best = score;
+        fp.you_are_here = true;
+        fp.you_are_here_px = cv::Point2d(box.x + at.x, box.y + at.y);
+      }
+    }
+    if (!fp.you_are_here && report)
+      report->Add(Code::kPlanNoYouAreHere, Severity::kInfo, "symbols", "", "no you-are-here marker found");
+  }
+  return fp;
+}
+
+}  // namespace indoorkit::plans

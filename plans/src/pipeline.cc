@@ -1,0 +1,283 @@
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <cmath>
+
+#include "indoorkit/navmodel/error.h"
+#include "indoorkit/navmodel/io.h"
+#include "indoorkit/plans/plan.h"
+#include "stages.h"
+
+namespace indoorkit {
+
+void PlanOptions::Check() const {
+  sheet.Check();
+  extract.Check();
+  georef.Check();
+  IK_CHECK_MSG(storey_height_m >= 2.0 && storey_height_m <= 10.0, "storey height must be within 2..10 m");
+  IK_CHECK_MSG(riser_m >= 0.1 && riser_m <= 0.25, "riser must be within 0.10..0.25 m");
+  IK_CHECK_MSG(scale_m_per_px >= 0, "scale must be positive");
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using json = nlohmann::json;
+
+const cv::Scalar kKindColour[] = {
+    {80, 200, 255},   // room: orange
+    {120, 230, 120},  // corridor: green
+    {230, 120, 200},  // stairs: violet
+    {200, 200, 60},   // elevator
+    {160, 160, 160},  // shaft
+    {200, 200, 200},  // unknown
+};
+
+}  // namespace
+
+PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string& name, const OsmData* osm,
+                           const PlanOptions& opt, Report* report) {
+  opt.Check();
+  Report local;
+  Report* rep = report ? report : &local;
+  PlanResult res;
+  auto t = Clock::now();
+  auto lap = [&](const char* stage) {
+    const auto now = Clock::now();
+    res.timings.push_back({stage, std::chrono::duration<double, std::milli>(now - t).count()});
+    t = now;
+  };
+  // Check the OSM side before any image work: a request that cannot be met fails early.
+  std::vector<const OsmBuilding*> candidates;
+  if (osm) {
+    if (osm->buildings.empty()) throw InputError("the OSM file has no buildings");
+    if (!opt.georef.building_id.empty()) {
+      candidates.push_back(&SelectBuildingById(*osm, opt.georef.building_id));
+    } else if (opt.georef.near_lat_deg) {
+      candidates.push_back(&SelectBuildingNear(*osm, *opt.georef.near_lat_deg, *opt.georef.near_lon_deg,
+                                               opt.georef.near_max_distance_m));
+    } else {
+      for (const auto& b : osm->buildings) candidates.push_back(&b);
+    }
+  }
+
+  const cv::Mat3b photo = plans::DecodePhoto(bytes, name);
+  lap("decode");
+  plans::SheetResult sheet = plans::FindAndRectifySheet(photo, opt.sheet, rep);
+  lap("sheet");
+  plans::Enhanced en = plans::Enhance(sheet.rectified, opt.extract);
+  lap("enhance");
+  if (const char* dbg = std::getenv("INDOORKIT_DEBUG_DIR")) {
+    // Intermediate images for development; never part of the outputs.
+    cv::imwrite(std::string(dbg) + "/rectified.jpg", sheet.rectified);
+    cv::imwrite(std::string(dbg) + "/gray.png", en.gray);
+    cv::imwrite(std::string(dbg) + "/dark.png", en.dark);
+    cv::imwrite(std::string(dbg) + "/colour.png", en.colour);
+  }
+  plans::PlanRegion region;
+  try {
+    region = plans::FindPlanRegion(en, opt.extract);
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
+  lap("region");
+  // Georeference on the region's outline first: a matched footprint gives the plan its
+  // scale, which the wall extraction then uses.
+  plans::Match match;
+  if (!candidates.empty()) match = plans::MatchFootprint(region.outline, region.px_per_m_estimate, candidates, opt.georef, rep);
+  lap("georeference");
+  double px_per_m = 0;
+  if (match.building) px_per_m = 1.0 / match.local_from_px.scale;
+  else if (opt.scale_m_per_px > 0) px_per_m = 1.0 / opt.scale_m_per_px;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, px_per_m, opt.extract, rep);
+  lap("extract");
+  if (const char* dbg = std::getenv("INDOORKIT_DEBUG_DIR")) {
+    cv::imwrite(std::string(dbg) + "/walls.png", fp.walls | fp.bridges);
+    cv::imwrite(std::string(dbg) + "/inside.png", fp.inside);
+  }
+
+  Building& b = res.building;
+  b.id = "plan";
+  b.name = name;
+  b.provenance = {Source::kPlan, {name}, 1.0};
+  plans::Similarity sim;
+  if (match.building) {
+    res.georeferenced = true;
+    res.osm_building = match.building->Key();
+    res.match_iou = match.iou;
+    res.match_residual_m = match.residual_m;
+    res.runner_up = match.runner_up;
+    res.runner_up_score = match.runner_up_score;
+    sim = match.local_from_px;
+    b.georeference = match.geo;
+    b.footprint = match.footprint_local;
+    for (const auto& [k, v] : match.building->tags) b.attributes[k] = v;
+    b.attributes["osm:id"] = match.building->Key();
+    auto it = match.building->tags.find("name");
+    if (it != match.building->tags.end()) b.name = it->second;
+  } else {
+    if (osm)
+      rep->Add(Code::kPlanNotGeoreferenced, Severity::kWarning, "georeference", "",
+               "no OSM building fits the plan outline (best IoU " + FormatFixed(match.iou, 2) +
+                   "): the model is NOT georeferenced");
+    else
+      rep->Add(Code::kPlanNotGeoreferenced, Severity::kWarning, "georeference", "",
+               "no OSM file given: the model is NOT georeferenced");
+    double m_per_px = opt.scale_m_per_px;
+    if (m_per_px <= 0) {
+      m_per_px = 1.0 / fp.px_per_m_estimate;
+      rep->Add(Code::kPlanScaleEstimated, Severity::kWarning, "scale", "",
+               "scale estimated from the wall thickness: " + FormatFixed(m_per_px * 1000, 2) + " mm per pixel");
+    }
+    sim.scale = m_per_px;
+    // Centre the model on the outline.
+    Ring r;
+    for (const auto& p : fp.outline) r.push_back(sim.Apply(cv::Point2d(p)));
+    if (SignedArea(r) < 0) std::reverse(r.begin(), r.end());
+    const Vec2 c = Centroid(Polygon{r, {}});
+    sim.t = -c;
+    b.footprint.outer.clear();
+    for (const auto& p : fp.outline) b.footprint.outer.push_back(sim.Apply(cv::Point2d(p)));
+    Orient(&b.footprint);
+  }
+  res.scale_m_per_px = sim.scale;
+
+  Storey s;
+  s.index = opt.storey;
+  // Storey height from the counted steps (the median staircase), else the default.
+  std::vector<int> steps;
+  for (const auto& st : fp.stairs)
+    if (st.steps >= 8 && st.steps <= 40) steps.push_back(st.steps);
+  std::sort(steps.begin(), steps.end());
+  if (!steps.empty()) {
+    s.height_m = steps[steps.size() / 2] * opt.riser_m;
+  } else {
+    s.height_m = opt.storey_height_m;
+    rep->Add(Code::kPlanStoreyHeightAssumed, Severity::kInfo, "stairs", "",
+             "storey height " + FormatFixed(opt.storey_height_m, 2) + " m assumed (no stair steps counted)");
+  }
+  s.elevation_m = opt.storey * s.height_m;
+  int n = 0;
+  for (const auto& sp : fp.spaces) {
+    Space out;
+    out.id = "p" + std::to_string(opt.storey) + "." + std::to_string(++n);
+    out.kind = sp.kind;
+    out.provenance = {Source::kPlan, {name}, 0.7};
+    for (size_t r = 0; r < sp.rings.size(); ++r) {
+      Ring ring;
+      for (const auto& p : sp.rings[r]) ring.push_back(sim.Apply(cv::Point2d(p)));
+      if (r == 0) out.polygon.outer = ring;
+      else out.polygon.holes.push_back(ring);
+    }
+    Orient(&out.polygon);
+    s.spaces.push_back(std::move(out));
+  }
+  int door_no = 0;
+  for (const auto& d : fp.doors) {
+    Opening o;
+    o.id = "d" + std::to_string(opt.storey) + "." + std::to_string(++door_no);
+    o.kind = d.exit ? OpeningKind::kExit : OpeningKind::kDoor;
+    o.centre = sim.Apply(d.centre);
+    o.width_m = d.width_px * sim.scale;
+    o.space_a = s.spaces[size_t(d.space_a)].id;
+    o.space_b = d.space_b >= 0 ? s.spaces[size_t(d.space_b)].id : "";
+    o.provenance = {Source::kPlan, {name}, 0.6};
+    s.openings.push_back(std::move(o));
+  }
+  int stair_no = 0;
+  for (const auto& st : fp.stairs) {
+    if (st.space < 0 || st.steps < 2) continue;
+    Stair out;
+    out.id = "st" + std::to_string(opt.storey) + "." + std::to_string(++stair_no);
+    out.space = s.spaces[size_t(st.space)].id;
+    out.steps = st.steps;
+    out.riser_m = opt.riser_m;
+    out.from_storey = opt.storey;
+    out.to_storey = opt.storey + 1;
+    out.provenance = {Source::kPlan, {name}, 0.6};
+    s.stairs.push_back(out);
+  }
+  if (fp.you_are_here) {
+    const Vec2 pos = sim.Apply(fp.you_are_here_px);
+    const Vec2 up = sim.Apply(fp.you_are_here_px + cv::Point2d(0, -100)) - pos;
+    double bearing = std::atan2(up.x(), up.y()) * 180 / M_PI;
+    if (bearing < 0) bearing += 360;
+    s.viewpoint = Viewpoint{pos, bearing};
+  }
+  const double s_height = s.height_m;
+  b.storeys.push_back(std::move(s));
+  lap("model");
+
+  // Overlay: what was found, over the rectified plan.
+  {
+    cv::Mat3b ov = en.balanced.clone();
+    ov.setTo(cv::Scalar(60, 40, 20), fp.walls);
+    ov.setTo(cv::Scalar(255, 0, 255), fp.bridges);
+    cv::Mat3b fill = ov.clone();
+    for (const auto& sp : fp.spaces) {
+      std::vector<std::vector<cv::Point>> rings = sp.rings;
+      cv::fillPoly(fill, rings, kKindColour[int(sp.kind)]);
+    }
+    cv::addWeighted(ov, 0.55, fill, 0.45, 0, ov);
+    for (const auto& sp : fp.spaces) cv::polylines(ov, sp.rings, true, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    std::vector<std::vector<cv::Point>> cc;
+    cv::findContours(en.colour.clone(), cc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::drawContours(ov, cc, -1, cv::Scalar(0, 140, 255), 2, cv::LINE_AA);
+    if (match.building) {
+      // The fitted footprint, drawn back onto the sheet.
+      const double c = std::cos(-sim.angle), sn = std::sin(-sim.angle);
+      std::vector<cv::Point> q;
+      for (const auto& v : match.footprint_local.outer) {
+        const Vec2 d = (v - sim.t) / sim.scale;
+        const Vec2 r(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
+        q.emplace_back(int(std::lround(r.x())), int(std::lround(-r.y())));
+      }
+      cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, true, cv::Scalar(255, 200, 0), 4, cv::LINE_AA);
+    }
+    for (const auto& d : fp.doors)
+      cv::circle(ov, d.centre, int(d.width_px / 2), d.exit ? cv::Scalar(0, 200, 0) : cv::Scalar(255, 0, 0), 3, cv::LINE_AA);
+    for (const auto& st : fp.stairs) {
+      cv::rectangle(ov, st.box, cv::Scalar(200, 0, 200), 3);
+      cv::putText(ov, std::to_string(st.steps), st.box.tl() + cv::Point(4, 30), cv::FONT_HERSHEY_SIMPLEX, 1.0, cv::Scalar(200, 0, 200), 2);
+    }
+    if (fp.you_are_here) {
+      cv::circle(ov, fp.you_are_here_px, 18, cv::Scalar(0, 0, 255), 4, cv::LINE_AA);
+      cv::arrowedLine(ov, fp.you_are_here_px, fp.you_are_here_px + cv::Point2d(0, -60), cv::Scalar(0, 0, 255), 4, cv::LINE_AA);
+    }
+    cv::Mat3b small;
+    const double f = std::min(1.0, 1800.0 / ov.cols);
+    cv::resize(ov, small, cv::Size(), f, f, cv::INTER_AREA);
+    cv::imencode(".png", small, res.overlay_png);
+  }
+  lap("overlay");
+
+  json j;
+  j["input"] = name;
+  j["sheet"] = {{"found", sheet.found}, {"kappa_per_px2", sheet.kappa}, {"aspect", sheet.aspect},
+                {"focal_px", sheet.focal_px}, {"edge_residual_px", sheet.edge_residual_px},
+                {"rectified_size", {sheet.rectified.cols, sheet.rectified.rows}}};
+  json stairs = json::array();
+  for (const auto& st : fp.stairs) stairs.push_back({{"steps", st.steps}, {"box", {st.box.x, st.box.y, st.box.width, st.box.height}}});
+  j["extract"] = {{"spaces", fp.spaces.size()}, {"doors", fp.doors.size()}, {"stairs", stairs}, {"storey_height_m", s_height}, {"px_per_m_estimate", fp.px_per_m_estimate},
+                  {"plan_box", {fp.plan_box.x, fp.plan_box.y, fp.plan_box.width, fp.plan_box.height}},
+                  {"you_are_here", fp.you_are_here}};
+  j["georeference"] = {{"georeferenced", res.georeferenced}, {"osm_building", res.osm_building},
+                       {"iou", res.match_iou}, {"residual_m", res.match_residual_m},
+                       {"runner_up", res.runner_up}, {"runner_up_score", res.runner_up_score},
+                       {"m_per_px", res.scale_m_per_px}, {"rotation_deg", sim.angle * 180 / M_PI}};
+  json tm = json::object();
+  for (const auto& x : res.timings) tm[x.stage] = x.ms;
+  j["timings_ms"] = tm;
+  json findings = json::array();
+  for (const auto& f : rep->findings())
+    findings.push_back({{"code", int(f.code)}, {"name", CodeName(f.code)}, {"severity", SeverityName(f.severity)},
+                        {"stage", f.stage}, {"element", f.element}, {"message", f.message}});
+  j["findings"] = findings;
+  res.report_json = j.dump(1) + "\n";
+  return res;
+}
+
+}  // namespace indoorkit

@@ -1,0 +1,324 @@
+// Stage 1: find the plan sheet in the photo and rectify it.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "indoorkit/navmodel/error.h"
+#include "stages.h"
+
+namespace indoorkit::plans {
+
+namespace {
+
+uint32_t Be32(const uint8_t* p) { return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3]; }
+
+// Image size from the header, before decoding: PNG IHDR or JPEG SOFn.
+bool PeekSize(const std::vector<uint8_t>& b, int* w, int* h, std::string* type) {
+  if (b.size() >= 24 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G') {
+    *type = "PNG";
+    *w = int(std::min<uint32_t>(Be32(&b[16]), 1u << 30));
+    *h = int(std::min<uint32_t>(Be32(&b[20]), 1u << 30));
+    return true;
+  }
+  if (b.size() >= 4 && b[0] == 0xFF && b[1] == 0xD8) {
+    *type = "JPEG";
+    size_t i = 2;
+    while (i + 9 < b.size()) {
+      if (b[i] != 0xFF) { ++i; continue; }
+      const uint8_t m = b[i + 1];
+      if (m == 0xD8 || m == 0x01 || (m >= 0xD0 && m <= 0xD7)) { i += 2; continue; }
+      const size_t len = size_t(b[i + 2]) << 8 | b[i + 3];
+      if (m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC) {
+        *h = int(b[i + 5]) << 8 | b[i + 6];
+        *w = int(b[i + 7]) << 8 | b[i + 8];
+        return true;
+      }
+      i += 2 + len;
+    }
+    return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+cv::Mat3b DecodePhoto(const std::vector<uint8_t>& bytes, const std::string& name) {
+  int w = 0, h = 0;
+  std::string type;
+  if (!PeekSize(bytes, &w, &h, &type)) {
+    if (type == "JPEG") throw ParseError(name, "", "truncated or corrupt JPEG (no frame header)");
+    throw UnsupportedFormatError(name, "not a PNG or JPEG image");
+  }
+  const double mp = double(w) * double(h) / 1e6;
+  if (w <= 0 || h <= 0) throw ParseError(name, "", type + " header declares an empty image");
+  if (mp > 80.0)
+    throw InputError(name + ": " + type + " declares " + std::to_string(w) + "x" + std::to_string(h) +
+                     " pixels (" + std::to_string(int(mp)) + " MP); refusing more than 80 MP");
+  cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  if (img.empty()) throw ParseError(name, "", "cannot decode the " + type + " image (truncated or corrupt)");
+  if (type == "JPEG") {
+    // libjpeg fills a truncated file's missing rows with grey and succeeds: look for the EOI.
+    bool eoi = false;
+    for (size_t i = bytes.size(); i >= 2 && i + 64 > bytes.size(); --i)
+      if (bytes[i - 2] == 0xFF && bytes[i - 1] == 0xD9) { eoi = true; break; }
+    if (!eoi) throw ParseError(name, "", "truncated JPEG (no end-of-image marker)");
+  }
+  return img;
+}
+
+namespace {
+
+cv::Point2d Undistort(const cv::Point2d& p, const cv::Point2d& c, double kappa) {
+  const cv::Point2d d = p - c;
+  return c + d * (1 + kappa * (d.x * d.x + d.y * d.y));
+}
+
+cv::Point2d Distort(const cv::Point2d& u, const cv::Point2d& c, double kappa) {
+  const cv::Point2d du = u - c;
+  cv::Point2d d = du;
+  for (int i = 0; i < 8; ++i) d = du / (1 + kappa * (d.x * d.x + d.y * d.y));
+  return c + d;
+}
+
+struct Line {  // n . p = d, |n| = 1
+  cv::Point2d n;
+  double d;
+};
+
+Line FitLine(const std::vector<cv::Point2d>& pts, double* rms) {
+  cv::Point2d m(0, 0);
+  for (const auto& p : pts) m += p;
+  m /= double(pts.size());
+  double sxx = 0, sxy = 0, syy = 0;
+  for (const auto& p : pts) {
+    const cv::Point2d q = p - m;
+    sxx += q.x * q.x;
+    sxy += q.x * q.y;
+    syy += q.y * q.y;
+  }
+  const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);  // direction of the line
+  const cv::Point2d n(-std::sin(theta), std::cos(theta));
+  Line l{n, n.dot(m)};
+  double ss = 0;
+  for (const auto& p : pts) ss += std::pow(n.dot(p) - l.d, 2);
+  *rms = std::sqrt(ss / double(pts.size()));
+  return l;
+}
+
+cv::Point2d Intersect(const Line& a, const Line& b) {
+  const double det = a.n.x * b.n.y - a.n.y * b.n.x;
+  return {(a.d * b.n.y - a.n.y * b.d) / det, (a.n.x * b.d - a.d * b.n.x) / det};
+}
+
+// Orders four points TL, TR, BR, BL.
+std::vector<cv::Point2d> OrderCorners(std::vector<cv::Point2d> p) {
+  cv::Point2d c(0, 0);
+  for (const auto& q : p) c += q;
+  c /= 4.0;
+  std::sort(p.begin(), p.end(), [&](const cv::Point2d& a, const cv::Point2d& b) {
+    return std::atan2(a.y - c.y, a.x - c.x) < std::atan2(b.y - c.y, b.x - c.x);
+  });
+  // atan2 order from -pi: TL (-135), TR (-45), BR (45), BL (135) for a roughly upright quad.
+  return p;
+}
+
+// Zhang & He, "Whiteboard scanning": aspect ratio and focal length from a rectangle's image.
+double RectangleAspect(const std::vector<cv::Point2d>& q, const cv::Point2d& pp, double* focal) {
+  // m1 (0,0) TL, m2 (w,0) TR, m3 (0,h) BL, m4 (w,h) BR.
+  auto H = [&](const cv::Point2d& p) { return cv::Vec3d(p.x - pp.x, p.y - pp.y, 1); };
+  const cv::Vec3d m1 = H(q[0]), m2 = H(q[1]), m4 = H(q[2]), m3 = H(q[3]);
+  const double k2 = m1.cross(m4).dot(m3) / m2.cross(m4).dot(m3);
+  const double k3 = m1.cross(m4).dot(m2) / m3.cross(m4).dot(m2);
+  const cv::Vec3d n2 = k2 * m2 - m1, n3 = k3 * m3 - m1;
+  const double f2 = -(n2[0] * n3[0] + n2[1] * n3[1]) / (n2[2] * n3[2]);
+  const double side_ratio = std::hypot(q[1].x - q[0].x, q[1].y - q[0].y) / std::hypot(q[3].x - q[0].x, q[3].y - q[0].y);
+  if (!(f2 > 0) || std::abs(n2[2] * n3[2]) < 1e-12) {
+    *focal = 0;
+    return side_ratio;
+  }
+  const double f = std::sqrt(f2);
+  const double a2 = (n2[0] * n2[0] + n2[1] * n2[1]) / f2 + n2[2] * n2[2];
+  const double a3 = (n3[0] * n3[0] + n3[1] * n3[1]) / f2 + n3[2] * n3[2];
+  const double aspect = std::sqrt(a2 / a3);
+  // An unstable focal (nearly fronto-parallel view) is not worth trusting.
+  const double diag = 2 * std::hypot(pp.x, pp.y);
+  if (f < 0.2 * diag || f > 8 * diag || !std::isfinite(aspect)) {
+    *focal = 0;
+    return side_ratio;
+  }
+  *focal = f;
+  return aspect;
+}
+
+}  // namespace
+
+}  // namespace indoorkit::plans
+
+namespace indoorkit {
+void SheetOptions::Check() const {
+  IK_CHECK(work_long_side_px >= 300 && work_long_side_px <= 4000);
+  IK_CHECK(rectified_long_side_px >= 500 && rectified_long_side_px <= 10000);
+  IK_CHECK(min_sheet_fraction > 0 && min_sheet_fraction < 1);
+}
+
+}  // namespace indoorkit
+
+namespace indoorkit::plans {
+
+SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt, Report* report) {
+  opt.Check();
+  SheetResult res;
+  const double f = double(opt.work_long_side_px) / std::max(photo.cols, photo.rows);
+  cv::Mat3b small;
+  cv::resize(photo, small, cv::Size(), f, f, cv::INTER_AREA);
+  cv::Mat1b gray;
+  cv::cvtColor(small, gray, cv::COLOR_BGR2GRAY);
+  cv::GaussianBlur(gray, gray, cv::Size(5, 5), 1.2);
+  cv::Mat1b edges;
+  cv::Canny(gray, edges, 20, 60);
+  cv::dilate(edges, edges, cv::Mat());
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  const double img_area = double(small.cols) * small.rows;
+  // Candidates: large convex quadrilaterals whose inside is bright.
+  struct Cand {
+    std::vector<cv::Point> contour;
+    std::vector<cv::Point> quad;
+    double area, brightness;
+  };
+  std::vector<Cand> cands;
+  for (const auto& c : contours) {
+    if (c.size() < 40) continue;
+    std::vector<cv::Point> hull;
+    cv::convexHull(c, hull);
+    const double a = cv::contourArea(hull);
+    if (a < opt.min_sheet_fraction * img_area || a > 0.985 * img_area) continue;
+    std::vector<cv::Point> q;
+    cv::approxPolyDP(hull, q, 0.02 * cv::arcLength(hull, true), true);
+    if (q.size() != 4 || !cv::isContourConvex(q)) continue;
+    // The contour must follow the quad's sides (not a blob whose hull happens to be a quad).
+    double on = 0;
+    for (const auto& p : c) on += std::abs(cv::pointPolygonTest(q, p, true)) < 4.0;
+    if (on < 0.6 * c.size()) continue;
+    cv::Mat1b mask = cv::Mat1b::zeros(small.size());
+    cv::fillConvexPoly(mask, q, 255);
+    const double bright = cv::mean(gray, mask)[0];
+    cands.push_back({c, q, a, bright});
+  }
+  if (cands.empty()) {
+    // No sheet edge: the photo is the sheet (a scan or a render).
+    if (report)
+      report->Add(Code::kPlanNoSheetQuad, Severity::kInfo, "sheet", "",
+                  "no sheet outline found; the whole photo is taken as the sheet");
+    res.found = false;
+    res.rectified = photo.clone();
+    res.aspect = double(photo.cols) / photo.rows;
+    res.photo_from_rectified = cv::Matx33d::eye();
+    res.corners = {{0, 0}, {double(photo.cols), 0}, {double(photo.cols), double(photo.rows)}, {0, double(photo.rows)}};
+    return res;
+  }
+  // The largest bright quadrilateral: the board or the sheet (coplanar rectangles, either
+  // rectifies the plan).
+  double best_bright = 0;
+  for (const auto& c : cands) best_bright = std::max(best_bright, c.brightness);
+  const Cand* best = nullptr;
+  for (const auto& c : cands)
+    if (c.brightness > 0.75 * best_bright && (!best || c.area > best->area)) best = &c;
+  res.found = true;
+
+  // Sides: contour points near each quad side, away from the corners, in full-res pixels.
+  std::vector<cv::Point2d> q(4);
+  for (int i = 0; i < 4; ++i) q[size_t(i)] = cv::Point2d(best->quad[size_t(i)]) / f;
+  q = OrderCorners(q);
+  std::vector<std::vector<cv::Point2d>> side_pts(4);
+  for (const auto& p0 : best->contour) {
+    const cv::Point2d p = cv::Point2d(p0) / f;
+    for (int s = 0; s < 4; ++s) {
+      const cv::Point2d a = q[size_t(s)], b = q[size_t((s + 1) % 4)];
+      const cv::Point2d ab = b - a;
+      const double t = (p - a).dot(ab) / ab.dot(ab);
+      if (t < 0.08 || t > 0.92) continue;
+      const double dist = std::abs((p - a).cross(ab)) / std::sqrt(ab.dot(ab));
+      if (dist < 6.0 / f) side_pts[size_t(s)].push_back(p);
+    }
+  }
+  const cv::Point2d centre(photo.cols / 2.0, photo.rows / 2.0);
+  auto residual = [&](double kappa, std::vector<Line>* lines) {
+    double total = 0;
+    size_t n = 0;
+    for (int s = 0; s < 4; ++s) {
+      if (side_pts[size_t(s)].size() < 10) return 1e9;
+      std::vector<cv::Point2d> u;
+      for (const auto& p : side_pts[size_t(s)]) u.push_back(Undistort(p, centre, kappa));
+      double rms;
+      const Line l = FitLine(u, &rms);
+      if (lines) lines->push_back(l);
+      total += rms * rms * double(u.size());
+      n += u.size();
+    }
+    return std::sqrt(total / double(n));
+  };
+  // Plumb-line estimate of the radial distortion: the sheet's edges must be straight.
+  double kappa = 0;
+  if (opt.estimate_distortion) {
+    const double r2 = centre.x * centre.x + centre.y * centre.y;
+    double best_r = residual(0, nullptr);
+    for (double k = -0.30; k <= 0.15 + 1e-9; k += 0.005) {
+      const double r = residual(k / r2, nullptr);
+      if (r < best_r) {
+        best_r = r;
+        kappa = k / r2;
+      }
+    }
+    for (double step = 0.0025; step > 1e-5; step /= 2) {
+      for (double k : {kappa * r2 - step, kappa * r2 + step}) {
+        const double r = residual(k / r2, nullptr);
+        if (r < best_r) {
+          best_r = r;
+          kappa = k / r2;
+        }
+      }
+    }
+  }
+  std::vector<Line> lines;
+  res.edge_residual_px = residual(kappa, &lines);
+  res.kappa = kappa;
+  if (lines.size() == 4) {
+    for (int i = 0; i < 4; ++i) q[size_t(i)] = Intersect(lines[size_t((i + 3) % 4)], lines[size_t(i)]);
+  } else {
+    for (auto& p : q) p = Undistort(p, centre, kappa);
+  }
+  res.corners = q;
+  res.aspect = RectangleAspect(q, centre, &res.focal_px);
+  if (!(res.aspect > 0.3 && res.aspect < 3.5)) res.aspect = 1.414;
+  // No larger than the sheet's resolution in the photo: upsampling adds pixels, not detail.
+  double src_long = 0;
+  for (int i = 0; i < 4; ++i) src_long = std::max(src_long, cv::norm(q[size_t(i)] - q[size_t((i + 1) % 4)]));
+  // Small inputs are upsampled to 2000 px: the morphology below has pixel-sized steps.
+  const int long_px = std::clamp(int(std::lround(1.1 * src_long)), std::min(2000, opt.rectified_long_side_px), opt.rectified_long_side_px);
+  const int W = res.aspect >= 1 ? long_px : int(std::lround(long_px * res.aspect));
+  const int H = res.aspect >= 1 ? int(std::lround(long_px / res.aspect)) : long_px;
+  const std::vector<cv::Point2f> dst = {{0, 0}, {float(W), 0}, {float(W), float(H)}, {0, float(H)}};
+  std::vector<cv::Point2f> src;
+  for (const auto& p : q) src.emplace_back(float(p.x), float(p.y));
+  const cv::Matx33d Hm = cv::getPerspectiveTransform(dst, src);
+  res.photo_from_rectified = Hm;
+  // One remap: rectified pixel -> undistorted photo pixel -> distorted photo pixel.
+  cv::Mat2f map(H, W);
+  for (int y = 0; y < H; ++y) {
+    cv::Vec2f* row = map[y];
+    for (int x = 0; x < W; ++x) {
+      const double X = Hm(0, 0) * x + Hm(0, 1) * y + Hm(0, 2);
+      const double Y = Hm(1, 0) * x + Hm(1, 1) * y + Hm(1, 2);
+      const double Z = Hm(2, 0) * x + Hm(2, 1) * y + Hm(2, 2);
+      const cv::Point2d d = kappa == 0 ? cv::Point2d(X / Z, Y / Z) : Distort({X / Z, Y / Z}, centre, kappa);
+      row[x] = cv::Vec2f(float(d.x), float(d.y));
+    }
+  }
+  cv::remap(photo, res.rectified, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return res;
+}
+
+}  // namespace indoorkit::plans

@@ -1,0 +1,110 @@
+#pragma once
+// The stages of the plan pipeline on OpenCV images. Internal to indoorkit::plans; the tests
+// include it to check each stage on small fixtures.
+#include <opencv2/core.hpp>
+
+#include <string>
+#include <vector>
+
+#include "indoorkit/navmodel/model.h"
+#include "indoorkit/navmodel/osm.h"
+#include "indoorkit/navmodel/report.h"
+#include "indoorkit/plans/plan.h"
+
+namespace indoorkit::plans {
+
+/// Decodes a photo; refuses non-images, truncated files and absurd sizes before allocating.
+cv::Mat3b DecodePhoto(const std::vector<uint8_t>& bytes, const std::string& name);
+
+struct SheetResult {
+  bool found = false;               // a quadrilateral was found (else the whole photo is used)
+  std::vector<cv::Point2d> corners; // TL TR BR BL in the undistorted photo, full resolution
+  double kappa = 0;                 // undistorted = c + d (1 + kappa |d|^2), d in pixels from c
+  double aspect = 1.414;            // width / height of the rectified sheet
+  double focal_px = 0;              // from the corners (0: fronto-parallel, not observable)
+  double edge_residual_px = 0;      // straightness of the sheet edges after undistortion
+  cv::Mat3b rectified;
+  cv::Matx33d photo_from_rectified; // undistorted photo pixels <- rectified pixels
+};
+
+SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt, Report* report);
+
+struct Enhanced {
+  cv::Mat3b balanced;  // white-balanced colour
+  cv::Mat1b gray;      // flat-fielded brightness, paper ~ 255
+  cv::Mat1b dark;      // ink (not signal colour)
+  cv::Mat1b colour;    // signal colours (green, red, blue, yellow)
+};
+
+Enhanced Enhance(const cv::Mat3b& rectified, const ExtractOptions& opt);
+
+struct FloorPlanPx {
+  cv::Mat1b walls;           // cleaned wall mask of the building
+  cv::Mat1b bridges;         // the bridging strokes added
+  cv::Mat1b inside;          // the building's interior (closed outline)
+  std::vector<cv::Point> outline;  // outer contour, rectified pixels
+  double px_per_m_estimate = 0;    // from the exterior wall thickness prior
+  struct SpacePx {
+    std::vector<std::vector<cv::Point>> rings;  // outer + holes, pixels
+    double area_px = 0, width_px = 0;
+    SpaceKind kind = SpaceKind::kRoom;
+  };
+  std::vector<SpacePx> spaces;
+  struct DoorPx {
+    cv::Point2d centre;
+    double width_px = 0;
+    int space_a = -1, space_b = -1;  // indices into spaces; -1 = outside
+    bool exit = false;
+  };
+  std::vector<DoorPx> doors;
+  struct StairPx {
+    cv::Rect box;     // the flights
+    int steps = 0;    // counted treads of all flights
+    int space = -1;   // index into spaces
+  };
+  std::vector<StairPx> stairs;
+  bool you_are_here = false;
+  cv::Point2d you_are_here_px;
+  cv::Rect plan_box;
+};
+
+struct PlanRegion {
+  cv::Mat1b region;                // the plan drawing's area (ink closed over ~1 m gaps)
+  cv::Mat1b raw;                   // ink inside it
+  cv::Rect box;
+  std::vector<cv::Point> outline;  // outer contour of the region: the first footprint guess
+  double exterior_wall_px = 0, px_per_m_estimate = 0;  // from the thickest strokes
+};
+
+/// Finds the plan drawing on the sheet, separated from legend, title, panels and insets.
+/// Throws InputError when there is none.
+PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt);
+
+/// Walls, bridges, outline and spaces at the given scale (0: the region's estimate).
+FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& region, double px_per_m,
+                             const ExtractOptions& opt, Report* report);
+
+/// local = scale * R(angle) * (x, -y) + t  (sheet pixels, y down, to local metres)
+struct Similarity {
+  double scale = 1, angle = 0;
+  Vec2 t{0, 0};
+  Vec2 Apply(const cv::Point2d& p) const;
+};
+
+struct Match {
+  const OsmBuilding* building = nullptr;
+  Similarity local_from_px;   // into the building's own local frame (origin at its centroid)
+  Georeference geo = Georeference::FromOrigin(0, 0);
+  Polygon footprint_local;
+  double iou = 0, residual_m = 0, score = 0;
+  std::string runner_up;
+  double runner_up_score = 0;
+};
+
+/// Best similarity of the plan outline onto the candidate buildings. Returns no building when
+/// none reaches options.min_iou.
+Match MatchFootprint(const std::vector<cv::Point>& outline, double px_per_m_estimate,
+                     const std::vector<const OsmBuilding*>& candidates, const GeorefOptions& opt,
+                     Report* report);
+
+}  // namespace indoorkit::plans

@@ -1,0 +1,64 @@
+// indoorkit plan on the real evacuation plans in ../shared/data/plans (no vector truth).
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "../../plans/src/stages.h"
+#include "../test_util.h"
+#include "indoorkit/navmodel/io.h"
+#include "indoorkit/plans/plan.h"
+
+namespace indoorkit {
+namespace {
+
+std::vector<uint8_t> Bytes(const std::string& path) {
+  const std::string s = ReadFileToString(path);
+  return {s.begin(), s.end()};
+}
+
+TEST(PlanRealData, SimpleCaptureFindsThePlanRegion) {
+  const std::string path = test::SharedPath("data/plans/ermakovss/simple_capture.jpg");
+  const cv::Mat3b photo = plans::DecodePhoto(Bytes(path), path);
+  Report report;
+  const plans::SheetResult sheet = plans::FindAndRectifySheet(photo, {}, &report);
+  const plans::Enhanced en = plans::Enhance(sheet.rectified, {});
+  const plans::PlanRegion region = plans::FindPlanRegion(en, {});
+  // The upstream crop of the plan region, located in the full render by template matching,
+  // must overlap the region found (IoU of the boxes, in photo pixels).
+  const cv::Mat crop = cv::imread(test::SharedPath("data/plans/ermakovss/simple_capture_project.jpg"));
+  ASSERT_FALSE(crop.empty());
+  cv::Mat res;
+  cv::matchTemplate(photo, crop, res, cv::TM_CCOEFF_NORMED);
+  cv::Point at;
+  double score;
+  cv::minMaxLoc(res, nullptr, &score, nullptr, &at);
+  ASSERT_GT(score, 0.8);
+  const cv::Rect truth(at, crop.size());
+  // Region box back in photo pixels (the whole photo is the sheet here, or a rectification).
+  std::vector<cv::Point2d> corners = {cv::Point2d(region.box.tl()), cv::Point2d(region.box.br())};
+  std::vector<cv::Point2d> mapped;
+  cv::perspectiveTransform(corners, mapped, cv::Mat(sheet.photo_from_rectified));
+  const cv::Rect found(cv::Point(int(mapped[0].x), int(mapped[0].y)), cv::Point(int(mapped[1].x), int(mapped[1].y)));
+  const double iou = double((found & truth).area()) / double((found | truth).area());
+  EXPECT_GT(iou, 0.6) << "found " << found << " truth " << truth;
+}
+
+TEST(PlanRealData, BothRealPlansGiveAPlausibleModel) {
+  for (const char* f : {"simple_capture.jpg", "plan-evakuacii-pri-pozhare.jpg"}) {
+    const std::string path = test::SharedPath(std::string("data/plans/ermakovss/") + f);
+    Report report;
+    PlanOptions opt;
+    const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, opt, &report);
+    ASSERT_EQ(r.building.storeys.size(), 1u) << f;
+    const size_t n = r.building.storeys[0].spaces.size();
+    EXPECT_GE(n, 3u) << f;
+    EXPECT_LE(n, 80u) << f;
+    EXPECT_FALSE(r.georeferenced);
+    EXPECT_GT(report.Count(Code::kPlanNotGeoreferenced), 0u);
+    EXPECT_FALSE(r.overlay_png.empty());
+  }
+}
+
+}  // namespace
+}  // namespace indoorkit
