@@ -39,3 +39,10 @@ target_compile_definitions(realdata_tests PRIVATE
 indoorkit_warnings(realdata_tests)
 add_test(NAME realdata_tests COMMAND realdata_tests)
 set_tests_properties(realdata_tests PROPERTIES LABELS "data" SKIP_RETURN_CODE 77)
+
+# Benchmarks: built, never run by ctest (speed is measured, not asserted).
+if(INDOORKIT_BUILD_BENCHMARKS)
+  add_executable(plan_bench bench/plan_bench.cc)
+  target_link_libraries(plan_bench PRIVATE indoorkit::plans indoorkit::samples nlohmann_json::nlohmann_json)
+  indoorkit_warnings(plan_bench)
+endif()

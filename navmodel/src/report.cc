@@ -74,6 +74,8 @@ const CodeInfo kCodes[] = {
     {Code::kPlanStoreyHeightAssumed, "PLAN_STOREY_HEIGHT_ASSUMED", "no stairs were counted; the default storey height is used"},
     {Code::kPlanScaleEstimated, "PLAN_SCALE_ESTIMATED", "the plan scale was estimated from the wall thickness, not measured"},
     {Code::kPlanCourtyard, "PLAN_COURTYARD", "a region enclosed by exterior walls was taken as a courtyard (outside)"},
+    {Code::kPlanOcrUnavailable, "PLAN_OCR_UNAVAILABLE", "Tesseract or its English data is missing; room numbers were not read"},
+    {Code::kPlanOcrRead, "PLAN_OCR_READ", "how many room numbers were read"},
 };
 }  // namespace
 

@@ -103,11 +103,35 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     for (int x = 0; x < labels.cols; ++x)
       if (e.dark(y, x)) ++ink[size_t(labels(y, x))];
   const int margin = int(0.01 * long_side);
+  // Score: ink times the number of enclosed cells (rooms). A legend, a title block or an
+  // instruction panel has much text and few cells; a floor plan has many.
+  auto cells = [&](int i) {
+    const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+    cv::Mat1b m = labels(bb) == i;
+    std::vector<std::vector<cv::Point>> cs;
+    std::vector<cv::Vec4i> hier;
+    cv::findContours(m, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+    int n = 0;
+    for (size_t c = 0; c < cs.size(); ++c)
+      if (hier[c][3] >= 0 && cv::contourArea(cs[c]) > 0.0004 * double(labels.total())) ++n;
+    return n;
+  };
+  std::vector<int> order;
+  for (int i = 1; i < nl; ++i) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return ink[size_t(a)] > ink[size_t(b)]; });
+  if (order.size() > 6) order.resize(6);
   int main = 0;
-  for (int i = 1; i < nl; ++i) {
+  double main_score = 0;
+  for (int i : order) {
     const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
     if (bb.x <= margin || bb.y <= margin || bb.br().x >= labels.cols - margin || bb.br().y >= labels.rows - margin) continue;
-    if (!main || ink[size_t(i)] > ink[size_t(main)]) main = i;
+    // A drawing border (CAD sheets) spans the sheet; the plan sits inside it.
+    if (bb.width > 0.85 * labels.cols && bb.height > 0.8 * labels.rows) continue;
+    const double score = double(ink[size_t(i)]) * (1 + cells(i));
+    if (!main || score > main_score) {
+      main = i;
+      main_score = score;
+    }
   }
   if (main == 0 || ink[size_t(main)] < 0.001 * e.dark.total()) throw InputError("no plan drawing found on the sheet");
   pr.box = cv::Rect(stats(main, cv::CC_STAT_LEFT), stats(main, cv::CC_STAT_TOP), stats(main, cv::CC_STAT_WIDTH),
@@ -298,7 +322,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::morphologyEx(walls, thick_walls, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
     for (int i = 1; i < bn; ++i) {
       const cv::Rect box(bs(i, cv::CC_STAT_LEFT), bs(i, cv::CC_STAT_TOP), bs(i, cv::CC_STAT_WIDTH), bs(i, cv::CC_STAT_HEIGHT));
-      if (bs(i, cv::CC_STAT_AREA) < 1.8 * s * s || std::min(box.width, box.height) < 0.8 * s) continue;
+      if (bs(i, cv::CC_STAT_AREA) < 1.0 * s * s || std::min(box.width, box.height) < 0.6 * s) continue;
       // Profiles of thin ink across both axes; treads give a regular comb on one of them.
       const cv::Mat1b ink = walls(box) & ~thick_walls(box);
       int best_lines = 0;
@@ -338,12 +362,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         }
       }
       if (best_lines < 4) continue;
-      (void)best_spacing;
       // Two flights side by side (a dog-leg stair) when the block is wider than one flight.
       const double across_m = (run_x ? box.height : box.width) / s;
       FloorPlanPx::StairPx st;
       st.box = box;
       st.steps = (best_lines - 1) * (across_m > 1.8 ? 2 : 1);
+      st.tread_px = best_spacing * s;
       fp.stairs.push_back(st);
       cv::Mat1b give = cv::Mat1b::zeros(walls.size());
       give(box).setTo(255);

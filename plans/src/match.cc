@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "indoorkit/navmodel/error.h"
@@ -208,9 +206,6 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, double px_per_m_esti
       const double lr = std::log(px_per_m / std::max(1e-9, px_per_m_estimate));
       const double prior = std::exp(-0.5 * lr * lr / (opt.scale_prior_sigma * opt.scale_prior_sigma));
       const double score = iou * (0.5 + 0.5 * prior);
-      if (std::getenv("INDOORKIT_DEBUG_DIR"))
-        std::fprintf(stderr, "match %s k=%d iou=%.3f scale=%.4f px/m=%.2f prior=%.3f area_p=%.0f area_q=%.0f\n",
-                     b->Key().c_str(), k, iou, scale, px_per_m, prior, area_p, Area(Q));
       if (score > local_best) {
         local_best = score;
         m.building = b;

@@ -2,6 +2,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
@@ -70,13 +71,6 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   lap("sheet");
   plans::Enhanced en = plans::Enhance(sheet.rectified, opt.extract);
   lap("enhance");
-  if (const char* dbg = std::getenv("INDOORKIT_DEBUG_DIR")) {
-    // Intermediate images for development; never part of the outputs.
-    cv::imwrite(std::string(dbg) + "/rectified.jpg", sheet.rectified);
-    cv::imwrite(std::string(dbg) + "/gray.png", en.gray);
-    cv::imwrite(std::string(dbg) + "/dark.png", en.dark);
-    cv::imwrite(std::string(dbg) + "/colour.png", en.colour);
-  }
   plans::PlanRegion region;
   try {
     region = plans::FindPlanRegion(en, opt.extract);
@@ -92,12 +86,35 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   double px_per_m = 0;
   if (match.building) px_per_m = 1.0 / match.local_from_px.scale;
   else if (opt.scale_m_per_px > 0) px_per_m = 1.0 / opt.scale_m_per_px;
-  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, px_per_m, opt.extract, rep);
+  plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, px_per_m, opt.extract, rep);
   lap("extract");
-  if (const char* dbg = std::getenv("INDOORKIT_DEBUG_DIR")) {
-    cv::imwrite(std::string(dbg) + "/walls.png", fp.walls | fp.bridges);
-    cv::imwrite(std::string(dbg) + "/inside.png", fp.inside);
+  // Stair treads are a physical scale (0.26-0.31 m, DIN 18065 and kin): where they disagree
+  // with the matched scale, the match is redone with the tread scale as a tight prior (a
+  // smaller building of the same outline is the usual culprit).
+  if (!candidates.empty() && !fp.stairs.empty()) {
+    std::vector<double> t;
+    for (const auto& st : fp.stairs) t.push_back(st.tread_px);
+    std::sort(t.begin(), t.end());
+    const double s_treads = t[t.size() / 2] / 0.285;
+    const double s_used = px_per_m > 0 ? px_per_m : fp.px_per_m_estimate;
+    if (s_treads > 0 && std::abs(std::log(s_used / s_treads)) > 0.2) {
+      GeorefOptions go = opt.georef;
+      go.scale_prior_sigma = 0.1;
+      plans::Match again = plans::MatchFootprint(region.outline, s_treads, candidates, go, rep);
+      if (again.building && again.building != match.building) {
+        rep->Add(Code::kPlanRunnerUp, Severity::kInfo, "georeference", again.building->Key(),
+                 "re-matched with the stair-tread scale (" + FormatFixed(s_treads, 1) + " px/m): " +
+                     again.building->Key() + " instead of " + (match.building ? match.building->Key() : "none"));
+        match = again;
+        px_per_m = 1.0 / match.local_from_px.scale;
+        fp = plans::ExtractFloorPlan(en, region, px_per_m, opt.extract, rep);
+      }
+    }
+    lap("rescale");
   }
+  const std::vector<std::string> refs =
+      plans::ReadRoomNumbers(en, region, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate, rep);
+  lap("ocr");
 
   Building& b = res.building;
   b.id = "plan";
@@ -165,6 +182,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     Space out;
     out.id = "p" + std::to_string(opt.storey) + "." + std::to_string(++n);
     out.kind = sp.kind;
+    out.ref = refs[size_t(n - 1)];
     out.provenance = {Source::kPlan, {name}, 0.7};
     for (size_t r = 0; r < sp.rings.size(); ++r) {
       Ring ring;

@@ -61,6 +61,7 @@ struct FloorPlanPx {
     cv::Rect box;     // the flights
     int steps = 0;    // counted treads of all flights
     int space = -1;   // index into spaces
+    double tread_px = 0;  // median tread spacing: a scale cue (treads are 0.26-0.31 m)
   };
   std::vector<StairPx> stairs;
   bool you_are_here = false;
@@ -83,6 +84,10 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt);
 /// Walls, bridges, outline and spaces at the given scale (0: the region's estimate).
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& region, double px_per_m,
                              const ExtractOptions& opt, Report* report);
+
+/// Room numbers read with Tesseract, one per space ("" where none was read).
+std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& region, const FloorPlanPx& fp,
+                                         double px_per_m, Report* report);
 
 /// local = scale * R(angle) * (x, -y) + t  (sheet pixels, y down, to local metres)
 struct Similarity {

@@ -98,6 +98,25 @@ TEST(PlanStages, BridgingClosesADoorGap) {
   EXPECT_EQ(open.spaces.size(), 1u);
 }
 
+TEST(PlanStages, RoomNumbersAreReadIntoTheirRooms) {
+  cv::Mat3b img(800, 1200, cv::Vec3b(255, 255, 255));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 600), k, 16);
+  cv::line(img, cv::Point(600, 100), cv::Point(600, 700), k, 8);
+  cv::putText(img, "2.041", cv::Point(250, 420), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
+  cv::putText(img, "E17", cv::Point(780, 420), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
+  ASSERT_EQ(fp.spaces.size(), 2u);
+  const auto refs = plans::ReadRoomNumbers(en, region, fp, 40.0, &r);
+  std::vector<std::string> sorted = refs;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, (std::vector<std::string>{"2.041", "E17"}));
+}
+
 // The whole pipeline on generated worlds: regression floors well below the targets of the
 // issue; docs/plan.md holds the measured figures.
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {

@@ -74,6 +74,8 @@ enum class Code : int {
   kPlanStoreyHeightAssumed = 1408,
   kPlanScaleEstimated = 1409,
   kPlanCourtyard = 1410,
+  kPlanOcrUnavailable = 1411,
+  kPlanOcrRead = 1412,
 };
 
 /// Short stable name of a code ("RING_SELF_INTERSECTION"); "UNKNOWN" if not in the catalogue.
