@@ -52,16 +52,8 @@ int main(int argc, char** argv) {
   } catch (const CheckError& e) {
     std::cerr << "indoorkit: error: " << e.message() << "\n";
     return kExitUsage;
-  } catch (const IoError& e) {
-    std::cerr << "indoorkit: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const ParseError& e) {
-    std::cerr << "indoorkit: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const UnsupportedFormatError& e) {
-    std::cerr << "indoorkit: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
+    // IoError, ParseError, UnsupportedFormatError, InputError: the input, not the program.
     std::cerr << "indoorkit: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -16,38 +16,34 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A file could not be opened, read, written or renamed.
-class IoError : public Error {
+/// An error about one file; what() starts with its path.
+class FileError : public Error {
  public:
-  IoError(const std::string& path, const std::string& what)
-      : Error(path + ": " + what), path_(path) {}
+  FileError(const std::string& path, const std::string& what) : Error(path + ": " + what), path_(path) {}
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
+};
+
+/// A file could not be opened, read, written or renamed.
+class IoError : public FileError {
+ public:
+  using FileError::FileError;
 };
 
 /// A file was read but its content is not what its format requires. `position` is a
-/// human-readable location ("line 12", "feature 3", "way 42") or empty.
-class ParseError : public Error {
+/// human-readable location ("line 12", "feature 3", "/building/storeys/0") or empty.
+class ParseError : public FileError {
  public:
   ParseError(const std::string& path, const std::string& position, const std::string& what)
-      : Error(path + ": " + (position.empty() ? "" : position + ": ") + what), path_(path) {}
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+      : FileError(path, (position.empty() ? "" : position + ": ") + what) {}
 };
 
 /// The file is of a kind or version IndoorKit does not read.
-class UnsupportedFormatError : public Error {
+class UnsupportedFormatError : public FileError {
  public:
-  UnsupportedFormatError(const std::string& path, const std::string& what)
-      : Error(path + ": " + what), path_(path) {}
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+  using FileError::FileError;
 };
 
 /// The input is readable but unusable for the request (no building near a point, ...).
