@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ik=build/cli/indoorkit
-sample=samples/worlds/din-rect
+sample=samples/worlds/din-E-12mp
 out=out/demo
 mkdir -p "$out"
 echo "== the main job: the photographed plan of $sample to a georeferenced model"

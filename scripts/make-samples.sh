@@ -9,6 +9,8 @@ gen 101 din rect 2 din-rect
 gen 102 fr L 1 fr-L
 gen 103 ru courtyard 3 ru-courtyard
 gen 104 cad U 2 cad-U
+# The demo sample: a full 12-megapixel photo, as a phone takes it.
+$ik simulate --seed 5 -o samples/worlds/din-E-12mp
 if command -v montage >/dev/null; then
   montage -label '%d' samples/worlds/{din-rect,fr-L,ru-courtyard,cad-U}/photo.jpg \
     -geometry 800x600+6+6 -tile 2x2 -pointsize 22 -quality 85 docs/contact-sheet.jpg
