@@ -62,11 +62,8 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   cv::GaussianBlur(bg_small, bg_small, cv::Size(0, 0), k / 4.0);
   cv::Mat1b bg;
   cv::resize(bg_small, bg, g.size(), 0, 0, cv::INTER_LINEAR);
-  cv::Mat1f gf, bgf;
-  g.convertTo(gf, CV_32F);
-  bg.convertTo(bgf, CV_32F);
-  cv::Mat1f norm = gf / cv::max(bgf, 30.0f) * 255.0f;
-  norm.convertTo(e.gray, CV_8U);
+  cv::max(bg, 30, bg);
+  cv::divide(g, bg, e.gray, 255.0);  // saturating 8-bit division
   // Signal colours: saturated and not dark.
   cv::Mat3b hsv;
   cv::cvtColor(e.balanced, hsv, cv::COLOR_BGR2HSV);
@@ -79,7 +76,7 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   // which keeps thin partitions that blur and JPEG leave only half dark; 1-pixel breaks are
   // healed.
   cv::Mat1b blackhat;
-  cv::morphologyEx(e.gray, blackhat, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9)));
+  cv::morphologyEx(e.gray, blackhat, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(9, 9)));
   e.dark = ((e.gray < opt.dark_threshold * 255) | (blackhat > 40)) & ~e.colour;
   cv::morphologyEx(e.dark, e.dark, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   e.dark &= ~e.colour;

@@ -35,15 +35,24 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   std::lock_guard<std::mutex> lock(mu);
   ::setenv("OMP_THREAD_LIMIT", "1", 0);
   tesseract::TessBaseAPI api;
-  if (api.Init(nullptr, "eng", tesseract::OEM_LSTM_ONLY) != 0) {
-    if (report)
-      report->Add(Code::kPlanOcrUnavailable, Severity::kWarning, "ocr", "",
-                  "Tesseract English data not found: room numbers not read");
-    return refs;
-  }
-  api.SetPageSegMode(tesseract::PSM_SINGLE_LINE);
-  api.SetVariable("tessedit_char_whitelist", "0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
-  api.SetVariable("debug_file", "/dev/null");
+  bool started = false, unavailable = false;
+  int too_small = 0;
+  // The engine starts on the first legible label only (its start-up costs ~0.15 s).
+  auto start = [&]() {
+    if (started || unavailable) return started;
+    if (api.Init(nullptr, "eng", tesseract::OEM_LSTM_ONLY) != 0) {
+      unavailable = true;
+      if (report)
+        report->Add(Code::kPlanOcrUnavailable, Severity::kWarning, "ocr", "",
+                    "Tesseract English data not found: room numbers not read");
+      return false;
+    }
+    api.SetPageSegMode(tesseract::PSM_SINGLE_LINE);
+    api.SetVariable("tessedit_char_whitelist", "0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
+    api.SetVariable("debug_file", "/dev/null");
+    started = true;
+    return true;
+  };
   // Labels float inside rooms, apart from the wall network: take all ink inside the outline.
   const cv::Mat1b glyphs_all = e.dark & fp.inside & ~fp.walls & ~fp.bridges;
   int read = 0;
@@ -80,6 +89,12 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       if (r.height > best.height || (r.height == best.height && r.width > best.width)) best = r;
     }
     if (best.area() == 0) continue;
+    // Below ~12 px the glyphs are not legible to Tesseract (nor to people): not read, counted.
+    if (best.height < 12) {
+      ++too_small;
+      continue;
+    }
+    if (!start()) break;
     const cv::Rect word = (best + box.tl() - cv::Point(3, 3) + cv::Size(6, 6)) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
     cv::Mat1b crop;
     const double f = std::clamp(48.0 / word.height, 1.0, 6.0);
@@ -97,10 +112,11 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       ++read;
     }
   }
-  api.End();
+  if (started) api.End();
   if (report)
     report->Add(Code::kPlanOcrRead, Severity::kInfo, "ocr", "",
-                std::to_string(read) + " room numbers read");
+                std::to_string(read) + " room numbers read" +
+                    (too_small ? "; " + std::to_string(too_small) + " labels too small to read (< 12 px)" : ""));
   return refs;
 }
 

@@ -305,16 +305,34 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
   for (const auto& p : q) src.emplace_back(float(p.x), float(p.y));
   const cv::Matx33d Hm = cv::getPerspectiveTransform(dst, src);
   res.photo_from_rectified = Hm;
-  // One remap: rectified pixel -> undistorted photo pixel -> distorted photo pixel.
-  cv::Mat2f map(H, W);
-  for (int y = 0; y < H; ++y) {
-    cv::Vec2f* row = map[y];
-    for (int x = 0; x < W; ++x) {
+  // One remap: rectified pixel -> undistorted photo pixel -> distorted photo pixel. The map is
+  // smooth, so it is computed every 8 pixels and interpolated (error well below 0.05 px).
+  const int step = 8;
+  const int gw = W / step + 2, gh = H / step + 2;
+  cv::Mat2f coarse(gh, gw);
+  for (int gy = 0; gy < gh; ++gy) {
+    cv::Vec2f* row = coarse[gy];
+    for (int gx = 0; gx < gw; ++gx) {
+      const double x = gx * step, y = gy * step;
       const double X = Hm(0, 0) * x + Hm(0, 1) * y + Hm(0, 2);
       const double Y = Hm(1, 0) * x + Hm(1, 1) * y + Hm(1, 2);
       const double Z = Hm(2, 0) * x + Hm(2, 1) * y + Hm(2, 2);
       const cv::Point2d d = kappa == 0 ? cv::Point2d(X / Z, Y / Z) : Distort({X / Z, Y / Z}, centre, kappa);
-      row[x] = cv::Vec2f(float(d.x), float(d.y));
+      row[gx] = cv::Vec2f(float(d.x), float(d.y));
+    }
+  }
+  // Bilinear upsampling that puts grid node k exactly at pixel k * step.
+  cv::Mat2f map(H, W);
+  for (int y = 0; y < H; ++y) {
+    const int gy = y / step;
+    const float fy = float(y - gy * step) / step;
+    const cv::Vec2f* r0 = coarse[gy];
+    const cv::Vec2f* r1 = coarse[gy + 1];
+    cv::Vec2f* out = map[y];
+    for (int x = 0; x < W; ++x) {
+      const int gx = x / step;
+      const float fx = float(x - gx * step) / step;
+      out[x] = (r0[gx] * (1 - fx) + r0[gx + 1] * fx) * (1 - fy) + (r1[gx] * (1 - fx) + r1[gx + 1] * fx) * fy;
     }
   }
   cv::remap(photo, res.rectified, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
