@@ -76,6 +76,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanCourtyard, "PLAN_COURTYARD", "a region enclosed by exterior walls was taken as a courtyard (outside)"},
     {Code::kPlanOcrUnavailable, "PLAN_OCR_UNAVAILABLE", "Tesseract or its English data is missing; room numbers were not read"},
     {Code::kPlanOcrRead, "PLAN_OCR_READ", "how many room numbers were read"},
+    {Code::kPlanScaleBar, "PLAN_SCALE_BAR", "a graphic scale bar was read and gives the plan's scale"},
 };
 }  // namespace
 

@@ -155,11 +155,21 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     cv::Mat1b closed;
     cv::morphologyEx(pr.region, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
     std::vector<std::vector<cv::Point>> cs;
-    cv::findContours(closed, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    std::vector<cv::Vec4i> hier;
+    cv::findContours(closed, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
     size_t best = 0;
     for (size_t i = 0; i < cs.size(); ++i)
-      if (cv::contourArea(cs[i]) > cv::contourArea(cs[best])) best = i;
+      if (hier[i][3] < 0 && (hier[best][3] >= 0 || cv::contourArea(cs[i]) > cv::contourArea(cs[best]))) best = i;
     pr.outline = cs[best];
+    // Courtyards: large holes with (almost) no ink inside.
+    const double outer_area = cv::contourArea(pr.outline);
+    for (size_t i = 0; i < cs.size(); ++i) {
+      if (hier[i][3] != int(best) || cv::contourArea(cs[i]) < 0.03 * outer_area) continue;
+      cv::Mat1b m = cv::Mat1b::zeros(e.dark.size());
+      cv::drawContours(m, cs, int(i), 255, cv::FILLED);
+      cv::erode(m, m, cv::Mat(), cv::Point(-1, -1), 3);
+      if (cv::countNonZero(e.dark & m) < 0.004 * cv::countNonZero(m)) pr.holes.push_back(cs[i]);
+    }
   }
   return pr;
 }

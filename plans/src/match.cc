@@ -18,6 +18,7 @@ namespace indoorkit {
 void GeorefOptions::Check() const {
   IK_CHECK(min_iou > 0 && min_iou <= 1);
   IK_CHECK_GT(scale_prior_sigma, 0);
+  IK_CHECK(scale_prior_weight >= 0 && scale_prior_weight <= 1);
   IK_CHECK(icp_iterations >= 1 && icp_iterations <= 1000);
   IK_CHECK_GT(near_max_distance_m, 0);
 }
@@ -112,7 +113,8 @@ Ring ApplyRing(const Ring& r, double scale, double angle, const Vec2& t) {
 
 }  // namespace
 
-Match MatchFootprint(const std::vector<cv::Point>& outline, double px_per_m_estimate,
+Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<std::vector<cv::Point>>& holes,
+                     double px_per_m_estimate,
                      const std::vector<const OsmBuilding*>& candidates, const GeorefOptions& opt, Report* report) {
   opt.Check();
   Match best;
@@ -122,7 +124,15 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, double px_per_m_esti
   P = RemoveCollinearVertices(RemoveDuplicateVertices(P), 0.5);
   if (SignedArea(P) < 0) std::reverse(P.begin(), P.end());
   if (P.size() < 3) return best;
-  const Polygon Pp{P, {}};
+  Polygon Pp{P, {}};
+  for (const auto& h : holes) {
+    Ring r;
+    for (const auto& p : h) r.emplace_back(p.x, -double(p.y));
+    r = RemoveDuplicateVertices(r);
+    if (r.size() < 3) continue;
+    if (SignedArea(r) > 0) std::reverse(r.begin(), r.end());
+    Pp.holes.push_back(r);
+  }
   const double area_p = Area(Pp);
   const Vec2 cp = Centroid(Pp);
   const double axis_p = Axis(P);
@@ -195,7 +205,8 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, double px_per_m_esti
           }
         Umeyama(s3, d3, &scale, &angle, &t);
       }
-      const Polygon Pt{ApplyRing(P, scale, angle, t), {}};
+      Polygon Pt{ApplyRing(P, scale, angle, t), {}};
+      for (const auto& h : Pp.holes) Pt.holes.push_back(ApplyRing(h, scale, angle, t));
       double inter = 0, qa = 0;
       for (const auto& q : parts) {
         inter += IntersectionArea(Pt, q);
@@ -205,7 +216,7 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, double px_per_m_esti
       const double px_per_m = 1.0 / scale;
       const double lr = std::log(px_per_m / std::max(1e-9, px_per_m_estimate));
       const double prior = std::exp(-0.5 * lr * lr / (opt.scale_prior_sigma * opt.scale_prior_sigma));
-      const double score = iou * (0.5 + 0.5 * prior);
+      const double score = iou * (1 - opt.scale_prior_weight + opt.scale_prior_weight * prior);
       if (score > local_best) {
         local_best = score;
         m.building = b;

@@ -81,11 +81,24 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // Georeference on the region's outline first: a matched footprint gives the plan its
   // scale, which the wall extraction then uses.
   plans::Match match;
-  if (!candidates.empty()) match = plans::MatchFootprint(region.outline, region.px_per_m_estimate, candidates, opt.georef, rep);
+  const double px_per_m_bar = plans::FindScaleBar(en, region, rep);
+  lap("scalebar");
+  if (!candidates.empty()) {
+    GeorefOptions go = opt.georef;
+    double prior = region.px_per_m_estimate;
+    // A scale bar is a measurement; the wall-thickness estimate only a guess.
+    if (px_per_m_bar > 0) {
+      prior = px_per_m_bar;
+      go.scale_prior_sigma = std::min(go.scale_prior_sigma, 0.1);
+      go.scale_prior_weight = std::max(go.scale_prior_weight, 0.8);
+    }
+    match = plans::MatchFootprint(region.outline, region.holes, prior, candidates, go, rep);
+  }
   lap("georeference");
   double px_per_m = 0;
   if (match.building) px_per_m = 1.0 / match.local_from_px.scale;
   else if (opt.scale_m_per_px > 0) px_per_m = 1.0 / opt.scale_m_per_px;
+  else if (px_per_m_bar > 0) px_per_m = px_per_m_bar;
   plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, px_per_m, opt.extract, rep);
   lap("extract");
   // Stair treads are a physical scale (0.26-0.31 m, DIN 18065 and kin): where they disagree
@@ -97,10 +110,11 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     std::sort(t.begin(), t.end());
     const double s_treads = t[t.size() / 2] / 0.285;
     const double s_used = px_per_m > 0 ? px_per_m : fp.px_per_m_estimate;
-    if (s_treads > 0 && std::abs(std::log(s_used / s_treads)) > 0.2) {
+    if (px_per_m_bar <= 0 && s_treads > 0 && std::abs(std::log(s_used / s_treads)) > 0.2) {
       GeorefOptions go = opt.georef;
       go.scale_prior_sigma = 0.1;
-      plans::Match again = plans::MatchFootprint(region.outline, s_treads, candidates, go, rep);
+      go.scale_prior_weight = std::max(go.scale_prior_weight, 0.8);
+      plans::Match again = plans::MatchFootprint(region.outline, region.holes, s_treads, candidates, go, rep);
       if (again.building && again.building != match.building) {
         rep->Add(Code::kPlanRunnerUp, Severity::kInfo, "georeference", again.building->Key(),
                  "re-matched with the stair-tread scale (" + FormatFixed(s_treads, 1) + " px/m): " +
@@ -144,6 +158,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
       rep->Add(Code::kPlanNotGeoreferenced, Severity::kWarning, "georeference", "",
                "no OSM file given: the model is NOT georeferenced");
     double m_per_px = opt.scale_m_per_px;
+    if (m_per_px <= 0 && px_per_m_bar > 0) m_per_px = 1.0 / px_per_m_bar;
     if (m_per_px <= 0) {
       m_per_px = 1.0 / fp.px_per_m_estimate;
       rep->Add(Code::kPlanScaleEstimated, Severity::kWarning, "scale", "",
@@ -279,6 +294,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
                 {"rectified_size", {sheet.rectified.cols, sheet.rectified.rows}}};
   json stairs = json::array();
   for (const auto& st : fp.stairs) stairs.push_back({{"steps", st.steps}, {"box", {st.box.x, st.box.y, st.box.width, st.box.height}}});
+  j["scale_bar_px_per_m"] = px_per_m_bar;
   j["extract"] = {{"spaces", fp.spaces.size()}, {"doors", fp.doors.size()}, {"stairs", stairs}, {"storey_height_m", s_height}, {"px_per_m_estimate", fp.px_per_m_estimate},
                   {"plan_box", {fp.plan_box.x, fp.plan_box.y, fp.plan_box.width, fp.plan_box.height}},
                   {"you_are_here", fp.you_are_here}};

@@ -74,6 +74,7 @@ struct PlanRegion {
   cv::Mat1b raw;                   // ink inside it
   cv::Rect box;
   std::vector<cv::Point> outline;  // outer contour of the region: the first footprint guess
+  std::vector<std::vector<cv::Point>> holes;  // courtyards: large empty holes of the outline
   double exterior_wall_px = 0, px_per_m_estimate = 0;  // from the thickest strokes
 };
 
@@ -84,6 +85,9 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt);
 /// Walls, bridges, outline and spaces at the given scale (0: the region's estimate).
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& region, double px_per_m,
                              const ExtractOptions& opt, Report* report);
+
+/// Pixels per metre from a graphic scale bar with a "N m" label outside the drawing; 0 if none.
+double FindScaleBar(const Enhanced& e, const PlanRegion& region, Report* report);
 
 /// Room numbers read with Tesseract, one per space ("" where none was read).
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& region, const FloorPlanPx& fp,
@@ -108,7 +112,8 @@ struct Match {
 
 /// Best similarity of the plan outline onto the candidate buildings. Returns no building when
 /// none reaches options.min_iou.
-Match MatchFootprint(const std::vector<cv::Point>& outline, double px_per_m_estimate,
+Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<std::vector<cv::Point>>& holes,
+                     double px_per_m_estimate,
                      const std::vector<const OsmBuilding*>& candidates, const GeorefOptions& opt,
                      Report* report);
 

@@ -76,6 +76,7 @@ enum class Code : int {
   kPlanCourtyard = 1410,
   kPlanOcrUnavailable = 1411,
   kPlanOcrRead = 1412,
+  kPlanScaleBar = 1413,
 };
 
 /// Short stable name of a code ("RING_SELF_INTERSECTION"); "UNKNOWN" if not in the catalogue.

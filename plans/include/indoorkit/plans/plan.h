@@ -49,6 +49,7 @@ struct GeorefOptions {
   double near_max_distance_m = 50;
   double min_iou = 0.6;                ///< below: no building fits
   double scale_prior_sigma = 0.3;      ///< log-scale spread of the plan-scale prior
+  double scale_prior_weight = 0.5;     ///< score = IoU * (1 - w + w * prior)
   int icp_iterations = 30;
   void Check() const;
 };

@@ -1,0 +1,83 @@
+// A scale cue from the sheet: a graphic scale bar ("0 ... 10 m") beside the plan. The bar is a
+// long thin ink structure outside the drawing; its numbers are read with Tesseract.
+#include <tesseract/baseapi.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <mutex>
+#include <sstream>
+
+#include "stages.h"
+
+namespace indoorkit::plans {
+
+double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
+  cv::Mat1b outside;
+  cv::dilate(pr.region, outside, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 15)));
+  cv::Mat1b ink = e.dark & ~outside;
+  cv::Mat1i l, st;
+  cv::Mat c;
+  const int n = cv::connectedComponentsWithStats(ink, l, st, c, 8, CV_32S);
+  struct Bar {
+    cv::Rect box;
+  };
+  std::vector<Bar> bars;
+  for (int i = 1; i < n; ++i) {
+    const cv::Rect b(st(i, cv::CC_STAT_LEFT), st(i, cv::CC_STAT_TOP), st(i, cv::CC_STAT_WIDTH), st(i, cv::CC_STAT_HEIGHT));
+    if (b.width < 0.03 * e.dark.cols || b.height < 4 || b.height * 8 > b.width) continue;
+    if (double(st(i, cv::CC_STAT_AREA)) < 0.3 * b.area()) continue;  // a bar, not a line
+    bars.push_back({b});
+  }
+  if (bars.empty()) return 0;
+  static std::mutex mu;
+  std::lock_guard<std::mutex> lock(mu);
+  ::setenv("OMP_THREAD_LIMIT", "1", 0);
+  tesseract::TessBaseAPI api;
+  if (api.Init(nullptr, "eng", tesseract::OEM_LSTM_ONLY) != 0) return 0;
+  api.SetPageSegMode(tesseract::PSM_SINGLE_LINE);
+  api.SetVariable("tessedit_char_whitelist", "0123456789m ");
+  api.SetVariable("debug_file", "/dev/null");
+  double best = 0;
+  for (const auto& bar : bars) {
+    // The labels: a strip above the bar, from a little left of it to a little beyond.
+    const int h = std::max(20, bar.box.height * 4);
+    const cv::Rect strip = cv::Rect(bar.box.x - h, bar.box.y - h, bar.box.width + 3 * h, h) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
+    if (strip.area() <= 0) continue;
+    cv::Mat1b crop;
+    const double f = std::clamp(60.0 / strip.height, 1.0, 4.0);
+    cv::resize(e.gray(strip), crop, cv::Size(), f, f, cv::INTER_CUBIC);
+    cv::copyMakeBorder(crop, crop, 10, 10, 10, 10, cv::BORDER_CONSTANT, cv::Scalar(255));
+    api.SetImage(crop.data, crop.cols, crop.rows, 1, int(crop.step));
+    api.SetSourceResolution(300);
+    char* text = api.GetUTF8Text();
+    std::string t = text ? text : "";
+    delete[] text;
+    // The largest number followed by "m" is the bar's length.
+    double metres = 0;
+    for (size_t k = 0; k < t.size(); ++k) {
+      if (!std::isdigit(static_cast<unsigned char>(t[k]))) continue;
+      size_t j = k;
+      while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
+      size_t m = j;
+      while (m < t.size() && t[m] == ' ') ++m;
+      if (m < t.size() && t[m] == 'm') metres = std::max(metres, std::atof(t.substr(k, j - k).c_str()));
+      k = j;
+    }
+    if (metres >= 1 && metres <= 200) {
+      best = bar.box.width / metres;
+      if (report) {
+        std::ostringstream os;
+        os << "scale bar of " << metres << " m, " << bar.box.width << " px: " << best << " px/m";
+        report->Add(Code::kPlanScaleBar, Severity::kInfo, "scale", "", os.str());
+      }
+      break;
+    }
+  }
+  api.End();
+  return best;
+}
+
+}  // namespace indoorkit::plans
