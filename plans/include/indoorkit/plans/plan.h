@@ -37,7 +37,7 @@ struct ExtractOptions {
   double dark_threshold = 0.72;        ///< of the paper brightness, after flat-fielding
   double colour_saturation_min = 0.35; ///< signal colours (symbols, escape routes)
   double exterior_wall_m = 0.4;        ///< prior for the first scale estimate
-  double max_bridge_gap_m = 1.5;       ///< door gaps, symbols over walls
+  double max_bridge_gap_m = 1.75;      ///< door gaps, symbols over walls (headroom for scale error)
   double min_space_area_m2 = 1.2;
   double corridor_elongation = 4.5;    ///< area / width^2 above which a space is a corridor
   void Check() const;
