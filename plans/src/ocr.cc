@@ -1,14 +1,11 @@
 // Stage 4b: room labels read with Tesseract (room numbers go to the spaces they lie in).
-#include <tesseract/baseapi.h>
-
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
-#include <mutex>
 
 #include "stages.h"
+#include "text_reader.h"
 
 namespace indoorkit::plans {
 
@@ -30,30 +27,9 @@ bool LooksLikeRoomNumber(const std::string& s) {
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr, const FloorPlanPx& fp,
                                          double px_per_m, Report* report) {
   std::vector<std::string> refs(fp.spaces.size());
-  // One engine for the process; LSTM single-threaded so that results do not depend on timing.
-  static std::mutex mu;
-  std::lock_guard<std::mutex> lock(mu);
-  ::setenv("OMP_THREAD_LIMIT", "1", 0);
-  tesseract::TessBaseAPI api;
-  bool started = false, unavailable = false;
+  TextLineReader reader("0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
   int too_small = 0;
-  // The engine starts on the first legible label only (its start-up costs ~0.15 s).
-  auto start = [&]() {
-    if (started || unavailable) return started;
-    if (api.Init(nullptr, "eng", tesseract::OEM_LSTM_ONLY) != 0) {
-      unavailable = true;
-      if (report)
-        report->Add(Code::kPlanOcrUnavailable, Severity::kWarning, "ocr", "",
-                    "Tesseract English data not found: room numbers not read");
-      return false;
-    }
-    api.SetPageSegMode(tesseract::PSM_SINGLE_LINE);
-    api.SetVariable("tessedit_char_whitelist", "0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
-    api.SetVariable("debug_file", "/dev/null");
-    started = true;
-    return true;
-  };
-  // Labels float inside rooms, apart from the wall network: take all ink inside the outline.
+  bool warned = false;
   const cv::Mat1b glyphs_all = e.dark & fp.inside & ~fp.walls & ~fp.bridges;
   int read = 0;
   for (size_t i = 0; i < fp.spaces.size(); ++i) {
@@ -94,25 +70,21 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       ++too_small;
       continue;
     }
-    if (!start()) break;
-    const cv::Rect word = (best + box.tl() - cv::Point(3, 3) + cv::Size(6, 6)) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
-    cv::Mat1b crop;
-    const double f = std::clamp(48.0 / word.height, 1.0, 6.0);
-    cv::resize(e.gray(word), crop, cv::Size(), f, f, cv::INTER_CUBIC);
-    // Tesseract binarizes better than a global threshold on blurred glyphs.
-    cv::copyMakeBorder(crop, crop, 16, 16, 16, 16, cv::BORDER_CONSTANT, cv::Scalar(255));
-    api.SetImage(crop.data, crop.cols, crop.rows, 1, int(crop.step));
-    api.SetSourceResolution(300);
-    char* text = api.GetUTF8Text();
-    std::string t = text ? text : "";
-    delete[] text;
+    if (!reader.Start()) {
+      if (report && !warned)
+        report->Add(Code::kPlanOcrUnavailable, Severity::kWarning, "ocr", "",
+                    "Tesseract English data not found: room numbers not read");
+      warned = true;
+      break;
+    }
+    const cv::Rect word = best + box.tl() - cv::Point(3, 3) + cv::Size(6, 6);
+    std::string t = reader.Read(e.gray, word, 48.0);
     t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), t.end());
     if (LooksLikeRoomNumber(t)) {
       refs[i] = t;
       ++read;
     }
   }
-  if (started) api.End();
   if (report)
     report->Add(Code::kPlanOcrRead, Severity::kInfo, "ocr", "",
                 std::to_string(read) + " room numbers read" +

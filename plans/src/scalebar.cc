@@ -1,16 +1,14 @@
 // A scale cue from the sheet: a graphic scale bar ("0 ... 10 m") beside the plan. The bar is a
 // long thin ink structure outside the drawing; its numbers are read with Tesseract.
-#include <tesseract/baseapi.h>
-
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <mutex>
 #include <sstream>
 
 #include "stages.h"
+#include "text_reader.h"
 
 namespace indoorkit::plans {
 
@@ -32,29 +30,15 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
     bars.push_back({b});
   }
   if (bars.empty()) return 0;
-  static std::mutex mu;
-  std::lock_guard<std::mutex> lock(mu);
-  ::setenv("OMP_THREAD_LIMIT", "1", 0);
-  tesseract::TessBaseAPI api;
-  if (api.Init(nullptr, "eng", tesseract::OEM_LSTM_ONLY) != 0) return 0;
-  api.SetPageSegMode(tesseract::PSM_SINGLE_LINE);
-  api.SetVariable("tessedit_char_whitelist", "0123456789m ");
-  api.SetVariable("debug_file", "/dev/null");
+  TextLineReader reader("0123456789m ");
+  if (!reader.Start()) return 0;
   double best = 0;
   for (const auto& bar : bars) {
     // The labels: a strip above the bar, from a little left of it to a little beyond.
     const int h = std::max(20, bar.box.height * 4);
     const cv::Rect strip = cv::Rect(bar.box.x - h, bar.box.y - h, bar.box.width + 3 * h, h) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
     if (strip.area() <= 0) continue;
-    cv::Mat1b crop;
-    const double f = std::clamp(60.0 / strip.height, 1.0, 4.0);
-    cv::resize(e.gray(strip), crop, cv::Size(), f, f, cv::INTER_CUBIC);
-    cv::copyMakeBorder(crop, crop, 10, 10, 10, 10, cv::BORDER_CONSTANT, cv::Scalar(255));
-    api.SetImage(crop.data, crop.cols, crop.rows, 1, int(crop.step));
-    api.SetSourceResolution(300);
-    char* text = api.GetUTF8Text();
-    std::string t = text ? text : "";
-    delete[] text;
+    const std::string t = reader.Read(e.gray, strip, 60.0);
     // The largest number followed by "m" is the bar's length.
     double metres = 0;
     for (size_t k = 0; k < t.size(); ++k) {
@@ -76,7 +60,6 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
       break;
     }
   }
-  api.End();
   return best;
 }
 

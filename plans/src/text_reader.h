@@ -1,0 +1,34 @@
+#pragma once
+// One line of text read with Tesseract (LSTM, single-line page mode, a character whitelist).
+// Shared by the room-number and scale-bar stages. Internal to indoorkit::plans.
+#include <opencv2/core.hpp>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace tesseract {
+class TessBaseAPI;
+}
+
+namespace indoorkit::plans {
+
+class TextLineReader {
+ public:
+  /// Does not start the engine yet; Start() does, once, on first use.
+  explicit TextLineReader(std::string whitelist);
+  ~TextLineReader();
+  /// False if Tesseract or its English data is missing.
+  bool Start();
+  /// The text of `box` in `gray`, scaled so that the box is about `target_height_px` high,
+  /// with white space removed. Start() must have succeeded.
+  std::string Read(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px);
+
+ private:
+  std::string whitelist_;
+  std::unique_lock<std::mutex> lock_;  // declared first: released after the engine is gone
+  std::unique_ptr<tesseract::TessBaseAPI> api_;
+  bool started_ = false, failed_ = false;
+};
+
+}  // namespace indoorkit::plans
