@@ -66,18 +66,10 @@ std::function<int()> SetupPlan(CLI::App* app) {
     Report report;
     if (!a->osm.empty()) {
       osm = ReadOsm(a->osm, {}, &report);
-      if (osm->buildings.empty()) throw InputError(a->osm + ": the OSM file has no buildings");
     }
     const std::string text = ReadFileToString(a->photo);
     const std::vector<uint8_t> bytes(text.begin(), text.end());
-    PlanResult r;
-    try {
-      r = RunPlanPipeline(bytes, a->photo, osm ? &*osm : nullptr, opt, &report);
-    } catch (const InputError& e) {
-      const std::string w = e.what();
-      const bool named = w.rfind(a->photo, 0) == 0 || (!a->osm.empty() && w.rfind(a->osm, 0) == 0);
-      throw InputError(named ? w : (osm && w.find("building") != std::string::npos ? a->osm : a->photo) + ": " + w);
-    }
+    const PlanResult r = RunPlanPipeline(bytes, a->photo, osm ? &*osm : nullptr, opt, &report);
     // Everything is in memory: now the files, each atomically.
     const std::string geojson = r.georeferenced ? BuildingToGeoJson(r.building) : std::string();
     std::error_code ec;

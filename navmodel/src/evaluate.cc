@@ -120,20 +120,6 @@ void ForEachEdge(const Polygon& p, F f) {
   for (const auto& h : p.holes) ring(h);
 }
 
-// Dominant wall direction modulo 90 degrees, as an angle in [0, pi/2).
-double DominantAxis(const Polygon& p) {
-  double sx = 0, sy = 0;
-  ForEachEdge(p, [&](const Vec2& a, const Vec2& b) {
-    const Vec2 d = b - a;
-    const double t = 4 * std::atan2(d.y(), d.x());
-    sx += d.norm() * std::cos(t);
-    sy += d.norm() * std::sin(t);
-  });
-  double a = std::atan2(sy, sx) / 4;
-  if (a < 0) a += M_PI / 2;
-  return a;
-}
-
 bool ValidForScoring(const Polygon& p) {
   if (p.outer.size() < 3 || Area(p) <= 0) return false;
   for (const auto& v : p.outer)
@@ -342,7 +328,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
     }
     if (std::isnan(res.rotation_error_deg) && !truth.footprint.outer.empty() &&
         !pred_in.footprint.outer.empty()) {
-      double diff = std::abs(DominantAxis(truth.footprint) - DominantAxis(poly_to_truth(pred_in.footprint)));
+      double diff = std::abs(DominantAxisRad(truth.footprint.outer) - DominantAxisRad(poly_to_truth(pred_in.footprint).outer));
       diff = std::fmod(diff, M_PI / 2);
       res.rotation_error_deg = std::min(diff, M_PI / 2 - diff) * 180.0 / M_PI;
     }

@@ -243,6 +243,19 @@ Vec2 InteriorPoint(const Polygon& polygon) {
   return best;
 }
 
+double DominantAxisRad(const Ring& r) {
+  double sx = 0, sy = 0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    const Vec2 d = r[(i + 1) % r.size()] - r[i];
+    const double t = 4 * std::atan2(d.y(), d.x());
+    sx += d.norm() * std::cos(t);
+    sy += d.norm() * std::sin(t);
+  }
+  double a = std::atan2(sy, sx) / 4;
+  if (a < 0) a += M_PI / 2;
+  return a;
+}
+
 Ring Transformed(const Ring& ring, double angle_rad, const Vec2& t) {
   const double c = std::cos(angle_rad), s = std::sin(angle_rad);
   Ring out;

@@ -25,16 +25,6 @@ namespace {
 
 constexpr const char* kStage = "osm";
 
-Polygon ToLocal(const GeoPolygon& g, const Georeference& geo) {
-  Polygon p;
-  for (const auto& v : g.outer) p.outer.push_back(geo.LocalFromWgs84(v));
-  for (const auto& h : g.holes) {
-    p.holes.emplace_back();
-    for (const auto& v : h) p.holes.back().push_back(geo.LocalFromWgs84(v));
-  }
-  return p;
-}
-
 Vec2 MeanLonLat(const std::vector<GeoPolygon>& parts) {
   Vec2 m(0, 0);
   size_t n = 0;
@@ -408,12 +398,22 @@ std::string IndoorKind(const OsmTags& t) {
 
 }  // namespace
 
+Polygon LocalPolygon(const GeoPolygon& g, const Georeference& geo) {
+  Polygon p;
+  for (const auto& v : g.outer) p.outer.push_back(geo.LocalFromWgs84(v));
+  for (const auto& h : g.holes) {
+    p.holes.emplace_back();
+    for (const auto& v : h) p.holes.back().push_back(geo.LocalFromWgs84(v));
+  }
+  return p;
+}
+
 double OsmBuilding::AreaM2() const {
   if (parts.empty()) return 0;
   const Vec2 c = MeanLonLat(parts);
   const auto geo = Georeference::FromOrigin(c.y(), c.x());
   double a = 0;
-  for (const auto& p : parts) a += Area(ToLocal(p, geo));
+  for (const auto& p : parts) a += Area(LocalPolygon(p, geo));
   return a;
 }
 
@@ -424,7 +424,7 @@ Vec2 OsmBuilding::CentroidLonLat() const {
   Vec2 m(0, 0);
   double total = 0;
   for (const auto& p : parts) {
-    const Polygon lp = ToLocal(p, geo);
+    const Polygon lp = LocalPolygon(p, geo);
     const double a = Area(lp);
     m += a * Centroid(lp);
     total += a;
@@ -438,6 +438,7 @@ OsmData ReadOsmFromString(const std::string& xml, const std::string& name,
   ParseState st;
   Parse(xml, name, report, &st);
   OsmData data;
+  data.source = name;
   data.bounds = st.bounds;
   data.node_count = st.node_elements;
   data.way_count = st.ways.size();
@@ -560,7 +561,7 @@ const OsmBuilding& SelectBuildingNear(const OsmData& data, double lat, double lo
   double best_d = std::numeric_limits<double>::infinity();
   for (const auto& b : data.buildings)
     for (const auto& part : b.parts) {
-      const Polygon lp = ToLocal(part, geo);
+      const Polygon lp = LocalPolygon(part, geo);
       if (PointInPolygon(Vec2(0, 0), lp)) return b;
       const double d = DistanceToBoundary(Vec2(0, 0), lp);
       if (d < best_d) {

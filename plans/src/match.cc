@@ -35,17 +35,6 @@ Vec2 Similarity::Apply(const cv::Point2d& p) const {
 
 namespace {
 
-double Axis(const Ring& r) {
-  double sx = 0, sy = 0;
-  for (size_t i = 0; i < r.size(); ++i) {
-    const Vec2 d = r[(i + 1) % r.size()] - r[i];
-    const double t = 4 * std::atan2(d.y(), d.x());
-    sx += d.norm() * std::cos(t);
-    sy += d.norm() * std::sin(t);
-  }
-  return std::atan2(sy, sx) / 4;
-}
-
 std::vector<Vec2> Sample(const Ring& r, int n) {
   const double per = Perimeter(r);
   std::vector<Vec2> out;
@@ -135,7 +124,7 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
   }
   const double area_p = Area(Pp);
   const Vec2 cp = Centroid(Pp);
-  const double axis_p = Axis(P);
+  const double axis_p = DominantAxisRad(P);
   const std::vector<Vec2> ps = Sample(P, 300);
   double second = 0;
   std::string second_key;
@@ -148,12 +137,7 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
     double big_a = 0;
     std::vector<Polygon> parts;
     for (size_t i = 0; i < b->parts.size(); ++i) {
-      Polygon q;
-      for (const auto& v : b->parts[i].outer) q.outer.push_back(geo.LocalFromWgs84(v));
-      for (const auto& h : b->parts[i].holes) {
-        q.holes.emplace_back();
-        for (const auto& v : h) q.holes.back().push_back(geo.LocalFromWgs84(v));
-      }
+      const Polygon q = LocalPolygon(b->parts[i], geo);
       if (Area(q) > big_a) {
         big_a = Area(q);
         big = i;
@@ -166,7 +150,7 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
     double local_best = -1;
     Match m;
     for (int k = 0; k < 4; ++k) {
-      double angle = Axis(Q.outer) - axis_p + k * M_PI / 2;
+      double angle = DominantAxisRad(Q.outer) - axis_p + k * M_PI / 2;
       double scale = std::sqrt(Area(Q) / area_p);
       Vec2 t = Centroid(Q) - scale * Vec2(std::cos(angle) * cp.x() - std::sin(angle) * cp.y(),
                                           std::sin(angle) * cp.x() + std::cos(angle) * cp.y());

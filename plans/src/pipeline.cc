@@ -54,14 +54,19 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // Check the OSM side before any image work: a request that cannot be met fails early.
   std::vector<const OsmBuilding*> candidates;
   if (osm) {
-    if (osm->buildings.empty()) throw InputError("the OSM file has no buildings");
-    if (!opt.georef.building_id.empty()) {
-      candidates.push_back(&SelectBuildingById(*osm, opt.georef.building_id));
-    } else if (opt.georef.near_lat_deg) {
-      candidates.push_back(&SelectBuildingNear(*osm, *opt.georef.near_lat_deg, *opt.georef.near_lon_deg,
-                                               opt.georef.near_max_distance_m));
-    } else {
-      for (const auto& b : osm->buildings) candidates.push_back(&b);
+    const std::string& src = osm->source.empty() ? std::string("OSM data") : osm->source;
+    if (osm->buildings.empty()) throw InputError(src + ": the OSM file has no buildings");
+    try {
+      if (!opt.georef.building_id.empty()) {
+        candidates.push_back(&SelectBuildingById(*osm, opt.georef.building_id));
+      } else if (opt.georef.near_lat_deg) {
+        candidates.push_back(&SelectBuildingNear(*osm, *opt.georef.near_lat_deg, *opt.georef.near_lon_deg,
+                                                 opt.georef.near_max_distance_m));
+      } else {
+        for (const auto& b : osm->buildings) candidates.push_back(&b);
+      }
+    } catch (const InputError& e) {
+      throw InputError(src + ": " + e.what());
     }
   }
 

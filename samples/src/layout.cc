@@ -541,7 +541,6 @@ void LayoutMaker::PlaceFixed(int count, bool elevator) {
 void LayoutMaker::SplitComponent(cv::Mat1i& lab, const cv::Mat1i& cc, int id, IRect b, Rng& rng,
                                  int depth_level) {
   const bool hz = b.W() >= b.H();
-  const int len = hz ? b.W() : b.H();
   const int depth = hz ? b.H() : b.W();
   auto paint_cut = [&](bool cut_vertical, int p, int t) {
     // A wall across the component at position p (x if cut_vertical, else y).
@@ -581,7 +580,6 @@ void LayoutMaker::SplitComponent(cv::Mat1i& lab, const cv::Mat1i& cc, int id, IR
     paint_cut(hz, next, tp_);
     pos = next + tp_;
   }
-  (void)len;
 }
 
 void LayoutMaker::SplitRooms(cv::Mat1i& lab, Rng& rng) {

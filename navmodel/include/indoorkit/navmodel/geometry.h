@@ -60,6 +60,10 @@ void Orient(Polygon* polygon);
 /// inside, otherwise the interior point farthest from the boundary on a scan grid.
 Vec2 InteriorPoint(const Polygon& polygon);
 
+/// Dominant edge direction modulo 90 degrees (length-weighted mean of 4 x edge angle), in
+/// [0, pi/2): the "wall axis" of a rectilinear outline.
+double DominantAxisRad(const Ring& ring);
+
 /// Applies p' = R(angle) p + t to every vertex.
 Polygon Transformed(const Polygon& polygon, double angle_rad, const Vec2& t);
 Ring Transformed(const Ring& ring, double angle_rad, const Vec2& t);

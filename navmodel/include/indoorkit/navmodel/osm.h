@@ -54,6 +54,7 @@ struct OsmDoor {
 };
 
 struct OsmData {
+  std::string source;  ///< the file (or name) it was read from, for messages
   std::vector<OsmBuilding> buildings;  ///< with geometry, sorted by (type, id)
   /// Tagged building=* but without usable geometry ("relation/318560"); each is reported.
   std::vector<std::string> dropped_buildings;
@@ -76,6 +77,10 @@ OsmData ReadOsm(const std::string& path, const OsmReadOptions& options = {},
                 Report* report = nullptr);
 OsmData ReadOsmFromString(const std::string& xml, const std::string& name = "<memory>",
                           const OsmReadOptions& options = {}, Report* report = nullptr);
+
+/// A WGS84 polygon on the local tangent plane of `geo` (see georef.h).
+class Georeference;
+Polygon LocalPolygon(const GeoPolygon& polygon, const Georeference& geo);
 
 /// Choose a building: by "way/123", "relation/45", or a bare id (ways first).
 /// Throws InputError if there is none.
