@@ -11,7 +11,7 @@ set(headers
 indoorkit_add_library(NAME navmodel
   SOURCES
     src/error.cc src/report.cc src/geometry.cc src/polygon_ops.cc src/georef.cc
-    src/model.cc src/io.cc src/validate.cc src/osm.cc src/evaluate.cc
+    src/model.cc src/io.cc src/validate.cc src/osm.cc src/evaluate.cc src/solid.cc
   HEADERS ${headers}
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS ${GeographicLib_LIBRARIES} nlohmann_json::nlohmann_json LibXml2::LibXml2 Boost::headers)

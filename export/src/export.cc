@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "formats.h"
 #include "indoorkit/export/geojson.h"
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/io.h"
@@ -12,6 +13,13 @@ const std::vector<ExportFormat>& ExportFormats() {
   static const std::vector<ExportFormat> formats = {
       {"geojson", ".geojson", "GeoJSON (RFC 7946, WGS84): building, levels, spaces, walls, openings"},
       {"native", ".indoor.json", "IndoorKit native model (docs/native-format.md)"},
+      {"citygml2", ".citygml2.gml", "CityGML 2.0 LOD4: building lod2Solid, rooms with lod4Solid, wall/floor/ceiling surfaces, doors, windows"},
+      {"citygml3", ".citygml3.gml", "CityGML 3.0: building, storeys, building rooms (lod3), boundaries with door and window surfaces"},
+      {"cityjson", ".city.json", "CityJSON 2.0: Building, BuildingStorey, BuildingRoom with semantic surfaces"},
+      {"indoorgml", ".indoorgml.gml", "IndoorGML 1.0: cell spaces and boundaries, space layer with states and transitions"},
+      {"osm", ".osm", "OSM XML, Simple Indoor Tagging (indoor=room|corridor|area|door, level, ref, name)"},
+      {"gltf", ".glb", "glTF 2.0 binary: a mesh per space, walls with thickness, floor slabs (y up, local metres)"},
+      {"obj", ".obj", "Wavefront OBJ with an .mtl: the same meshes as gltf (z up, local metres)"},
   };
   return formats;
 }
@@ -24,12 +32,17 @@ const ExportFormat& FindExportFormat(const std::string& name) {
   throw UnsupportedFormatError(name, "unknown export format (this build writes: " + known + ")");
 }
 
-void ExportBuilding(const Building& b, const std::string& format, const std::string& path, Report*) {
+void ExportBuilding(const Building& b, const std::string& format, const std::string& path, Report* report) {
   const ExportFormat& f = FindExportFormat(format);
-  std::string content;
-  if (f.name == "geojson") content = BuildingToGeoJson(b);
-  else if (f.name == "native") content = BuildingToJson(b);
-  WriteFileAtomic(path, content);
+  if (f.name == "geojson") WriteFileAtomic(path, BuildingToGeoJson(b));
+  else if (f.name == "native") WriteFileAtomic(path, BuildingToJson(b));
+  else if (f.name == "citygml2") exporter::WriteCityGml2(b, path, report);
+  else if (f.name == "citygml3") exporter::WriteCityGml3(b, path, report);
+  else if (f.name == "cityjson") exporter::WriteCityJson(b, path, report);
+  else if (f.name == "indoorgml") exporter::WriteIndoorGml(b, path, report);
+  else if (f.name == "osm") exporter::WriteOsmIndoor(b, path, report);
+  else if (f.name == "gltf") exporter::WriteGlb(b, path, report);
+  else if (f.name == "obj") exporter::WriteObj(b, path, report);
 }
 
 Building ReadModel(const std::string& path, Report* report) {

@@ -472,7 +472,9 @@ OsmData ReadOsmFromString(const std::string& xml, const std::string& name,
   for (const auto& rel : st.relations) {
     auto type = rel.tags.find("type");
     const bool mp = type != rel.tags.end() && type->second == "multipolygon";
-    if (!mp || !IsBuildingTag(rel.tags)) continue;
+    const bool building = mp && IsBuildingTag(rel.tags);
+    const std::string indoor = mp && !building ? IndoorKind(rel.tags) : std::string();
+    if (!building && indoor.empty()) continue;
     const std::string element = "relation:" + std::to_string(rel.id);
     std::vector<const RawWay*> members;
     std::vector<std::string> roles;
@@ -493,8 +495,14 @@ OsmData ReadOsmFromString(const std::string& xml, const std::string& name,
     if (polys.empty()) {
       if (report)
         report->Add(Code::kOsmDegenerateRing, Severity::kWarning, kStage, element,
-                    "no closed outer ring could be assembled; building dropped");
-      data.dropped_buildings.push_back("relation/" + std::to_string(rel.id));
+                    std::string("no closed outer ring could be assembled; ") + (building ? "building" : "indoor part") +
+                        " dropped");
+      if (building) data.dropped_buildings.push_back("relation/" + std::to_string(rel.id));
+      continue;
+    }
+    if (!building) {
+      // An indoor multipolygon (a ring corridor round a core): one part per outer ring.
+      for (auto& p : polys) data.indoor_parts.push_back(OsmIndoorPart{rel.id, rel.tags, std::move(p), indoor});
       continue;
     }
     data.buildings.push_back(OsmBuilding{"relation", rel.id, rel.tags, std::move(polys), "osm"});

@@ -77,6 +77,12 @@ const CodeInfo kCodes[] = {
     {Code::kPlanOcrUnavailable, "PLAN_OCR_UNAVAILABLE", "Tesseract or its English data is missing; room numbers were not read"},
     {Code::kPlanOcrRead, "PLAN_OCR_READ", "how many room numbers were read"},
     {Code::kPlanScaleBar, "PLAN_SCALE_BAR", "a graphic scale bar was read and gives the plan's scale"},
+    {Code::kExportNotGeoreferenced, "EXPORT_NOT_GEOREFERENCED", "the model has no georeference: coordinates are written in the local frame, without a CRS"},
+    {Code::kExportSpaceSkipped, "EXPORT_SPACE_SKIPPED", "a space whose polygon collapses at the written precision was left out of the export"},
+    {Code::kExportOpeningSkipped, "EXPORT_OPENING_SKIPPED", "an opening that fits no wall face of its spaces was left out of the export"},
+    {Code::kExportTextReplaced, "EXPORT_TEXT_REPLACED", "characters XML cannot carry (invalid UTF-8, control characters) were replaced by U+FFFD"},
+    {Code::kExportNoFootprint, "EXPORT_NO_FOOTPRINT", "the building has no footprint: no exterior shell is written"},
+    {Code::kExportOpeningNarrowed, "EXPORT_OPENING_NARROWED", "an opening wider than its wall face was narrowed to fit"},
 };
 }  // namespace
 

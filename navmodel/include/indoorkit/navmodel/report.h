@@ -19,7 +19,7 @@ const char* SeverityName(Severity s);
 /// Stable numeric codes. Never renumber; add new ones at the end of their range.
 /// 1xx ring, 2xx polygon, 3xx space layout, 4xx openings, 5xx ids and references,
 /// 6xx stairs, 7xx storeys, 8xx georeference, 10xx OSM input, 11xx native file,
-/// 12xx generator, 13xx evaluation, 14xx plan pipeline.
+/// 12xx generator, 13xx evaluation, 14xx plan pipeline, 15xx export.
 enum class Code : int {
   kRingTooFewPoints = 101,
   kRingDuplicatePoints = 102,
@@ -77,6 +77,12 @@ enum class Code : int {
   kPlanOcrUnavailable = 1411,
   kPlanOcrRead = 1412,
   kPlanScaleBar = 1413,
+  kExportNotGeoreferenced = 1501,
+  kExportSpaceSkipped = 1502,
+  kExportOpeningSkipped = 1503,
+  kExportTextReplaced = 1504,
+  kExportNoFootprint = 1505,
+  kExportOpeningNarrowed = 1506,
 };
 
 /// Short stable name of a code ("RING_SELF_INTERSECTION"); "UNKNOWN" if not in the catalogue.

@@ -1,0 +1,95 @@
+#include "gml_common.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "indoorkit/navmodel/io.h"
+
+namespace indoorkit::exporter {
+
+namespace {
+void Append(std::string* s, double v, int decimals) {
+  char buf[48];
+  const int n = std::snprintf(buf, sizeof buf, "%.*f", decimals, v == 0 ? 0.0 : v);
+  s->append(buf, static_cast<size_t>(n));
+}
+}  // namespace
+
+std::string Pos(const Vec3& p, const Frame& frame) {
+  std::string s;
+  for (int k = 0; k < 3; ++k) {
+    if (k) s += ' ';
+    Append(&s, p[k], frame.decimals());
+  }
+  return s;
+}
+
+std::string PosList(const Ring3& ring, const Frame& frame) {
+  std::string s;
+  s.reserve(ring.size() * 40);
+  for (size_t i = 0; i <= ring.size(); ++i) {
+    if (i) s += ' ';
+    s += Pos(ring[i % ring.size()], frame);
+  }
+  return s;
+}
+
+void WritePolygon(XmlWriter& w, const Face& face, const std::string& id, const Frame& frame) {
+  w.Start("gml:Polygon");
+  w.Attr("gml:id", id);
+  auto ring = [&](const char* role, const Ring3& r) {
+    w.Start(role);
+    w.Start("gml:LinearRing");
+    w.Start("gml:posList");
+    w.Attr("srsDimension", "3");
+    w.Text(PosList(r, frame));
+    w.End();
+    w.End();
+    w.End();
+  };
+  ring("gml:exterior", face.outer);
+  for (const auto& h : face.holes) ring("gml:interior", h);
+  w.End();
+}
+
+void WriteSrs(XmlWriter& w, const Frame& frame) {
+  if (frame.projected()) w.Attr("srsName", frame.georeference()->EpsgUrn());
+  w.Attr("srsDimension", "3");
+}
+
+void WriteEnvelope(XmlWriter& w, const BuildingShape& shape, const Frame& frame) {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  auto take = [&](const Shell& s) {
+    for (const auto& f : s)
+      for (const auto& p : f.outer) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+  };
+  take(shape.exterior);
+  for (const auto& s : shape.spaces) take(s.faces);
+  if (lo.x() > hi.x()) lo = hi = Vec3::Zero();
+  w.Start("gml:boundedBy");
+  w.Start("gml:Envelope");
+  WriteSrs(w, frame);
+  w.Element("gml:lowerCorner", Pos(lo, frame));
+  w.Element("gml:upperCorner", Pos(hi, frame));
+  w.End();
+  w.End();
+}
+
+void ReportReplaced(const XmlWriter& w, const std::string& format, Report* report) {
+  if (report && w.replaced_characters() > 0)
+    report->Add(Code::kExportTextReplaced, Severity::kWarning, "export", w.path(),
+                format + ": " + std::to_string(w.replaced_characters()) +
+                    " character sequence(s) XML cannot carry were replaced by U+FFFD");
+}
+
+std::string SpaceLabel(const Space& s) {
+  if (!s.ref.empty()) return s.ref;
+  if (!s.name.empty()) return s.name;
+  return s.id;
+}
+
+}  // namespace indoorkit::exporter
