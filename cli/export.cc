@@ -28,8 +28,10 @@ std::function<int()> SetupExport(CLI::App* app) {
     Report report;
     const Building b = ReadModel(a->model, &report);
     GetConsole().Findings(report, a->model);
+    Report written;
     if (a->formats.size() == 1 && !std::filesystem::is_directory(a->out)) {
-      ExportBuilding(b, a->formats[0], a->out, &report);
+      ExportBuilding(b, a->formats[0], a->out, &written);
+      GetConsole().Findings(written, a->out);
       std::cout << a->out << "\n";
       return kExitOk;
     }
@@ -42,11 +44,22 @@ std::function<int()> SetupExport(CLI::App* app) {
         stem = stem.substr(0, stem.size() - std::string(ext).size());
         break;
       }
-    for (const auto& name : a->formats) {
-      const std::string path = (std::filesystem::path(a->out) / (stem + FindExportFormat(name).extension)).string();
-      ExportBuilding(b, name, path, &report);
-      std::cout << path << "\n";
+    // All or nothing: if one format fails, the files this run already wrote are removed.
+    std::vector<std::string> done;
+    try {
+      for (const auto& name : a->formats) {
+        const std::string path = (std::filesystem::path(a->out) / (stem + FindExportFormat(name).extension)).string();
+        Report one;
+        ExportBuilding(b, name, path, &one);
+        GetConsole().Findings(one, path);
+        done.push_back(path);
+        if (name == "obj") done.push_back(std::filesystem::path(path).replace_extension(".mtl").string());
+      }
+    } catch (...) {
+      for (const auto& p : done) std::filesystem::remove(p, ec);
+      throw;
     }
+    for (const auto& p : done) std::cout << p << "\n";
     return kExitOk;
   };
 }

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 indoorkit_add_test(NAME navmodel_tests LABELS unit
   SOURCES navmodel/geometry_test.cc navmodel/georef_test.cc navmodel/io_test.cc
           navmodel/validate_test.cc navmodel/evaluate_test.cc navmodel/catalogue_test.cc
+          navmodel/solid_test.cc
   DEPS indoorkit::navmodel)
 
 # Reads the real files in ../shared/data; its tests skip with a reason where they are absent.
@@ -11,8 +12,8 @@ indoorkit_add_test(NAME osm_tests LABELS unit data
   DEPS indoorkit::navmodel)
 
 indoorkit_add_test(NAME export_tests LABELS unit
-  SOURCES export/geojson_test.cc
-  DEPS indoorkit::export)
+  SOURCES export/geojson_test.cc export/formats_test.cc
+  DEPS indoorkit::export indoorkit::samples LibXml2::LibXml2 nlohmann_json::nlohmann_json)
 
 indoorkit_add_test(NAME samples_tests LABELS unit
   SOURCES samples/generator_test.cc

@@ -185,8 +185,16 @@ void WriteCityJson(const Building& b, const std::string& path, Report* report) {
               {"metadata", metadata},
               {"CityObjects", objects},
               {"vertices", std::move(v.list())}};
-  // Invalid UTF-8 in names would make dump() throw; replace instead, and say so.
-  std::string text = doc.dump(-1, ' ', false, json::error_handler_t::replace);
+  // Invalid UTF-8 in names would make dump() throw: replace it, and say so.
+  std::string text;
+  try {
+    text = doc.dump();
+  } catch (const json::type_error&) {
+    text = doc.dump(-1, ' ', false, json::error_handler_t::replace);
+    if (report)
+      report->Add(Code::kExportTextReplaced, Severity::kWarning, "export", path,
+                  "cityjson: invalid UTF-8 in names or attributes was replaced by U+FFFD");
+  }
   text += '\n';
   WriteFileAtomic(path, text);
 }

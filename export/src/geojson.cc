@@ -44,7 +44,8 @@ class Writer {
   const GeoJsonOptions& o_;
 };
 
-std::string Str(const std::string& s) { return json(s).dump(); }
+// Invalid UTF-8 (never from a parsed model, possibly from OCR) becomes U+FFFD, not a throw.
+std::string Str(const std::string& s) { return json(s).dump(-1, ' ', false, json::error_handler_t::replace); }
 std::string Num(double v) {
   if (!std::isfinite(v)) throw InputError("non-finite property value refused");
   return FormatFixed(v, 3);

@@ -188,7 +188,7 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
       boundaries.push_back(std::move(bd));
     }
   if (windows > 0 && report)
-    report->Add(Code::kExportOpeningSkipped, Severity::kInfo, "export", b.id,
+    report->Add(Code::kExportNotCarried, Severity::kInfo, "export", b.id,
                 "indoorgml: " + std::to_string(windows) + " window(s) not written (not navigable)");
 
   // ---- write

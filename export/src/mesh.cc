@@ -287,8 +287,9 @@ void WriteObj(const Building& b, const std::string& path, Report* report) {
   char buf[128];
   for (const auto& m : meshes) {
     std::string name = m.name;
+    // One token: OBJ readers end an object name at white space.
     for (char& c : name)
-      if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+      if (static_cast<unsigned char>(c) <= 0x20) c = '_';
     obj += "o " + name + "\nusemtl " + Materials()[m.material].name + "\n";
     const size_t nv = m.positions.size() / 3;
     for (size_t i = 0; i < nv; ++i) {

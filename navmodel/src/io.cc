@@ -48,6 +48,58 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   }
 }
 
+namespace {
+
+// Decodes one UTF-8 sequence at s[i]; returns its length, or 0 if it is invalid.
+size_t DecodeUtf8(const std::string& s, size_t i, char32_t* cp) {
+  const auto b = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  size_t n;
+  char32_t v;
+  if (c < 0x80) { *cp = c; return 1; }
+  if ((c & 0xE0) == 0xC0) { n = 2; v = c & 0x1F; }
+  else if ((c & 0xF0) == 0xE0) { n = 3; v = c & 0x0F; }
+  else if ((c & 0xF8) == 0xF0) { n = 4; v = c & 0x07; }
+  else return 0;
+  if (i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((b(i + k) & 0xC0) != 0x80) return 0;
+    v = (v << 6) | (b(i + k) & 0x3F);
+  }
+  // Overlong forms, surrogates and values beyond Unicode are invalid.
+  if ((n == 2 && v < 0x80) || (n == 3 && v < 0x800) || (n == 4 && v < 0x10000) || v > 0x10FFFF ||
+      (v >= 0xD800 && v <= 0xDFFF))
+    return 0;
+  *cp = v;
+  return n;
+}
+
+bool XmlAllowed(char32_t c) {
+  return c == 0x9 || c == 0xA || c == 0xD || (c >= 0x20 && c <= 0xD7FF) || (c >= 0xE000 && c <= 0xFFFD) ||
+         (c >= 0x10000 && c <= 0x10FFFF);
+}
+
+}  // namespace
+
+std::string XmlSafeText(const std::string& in, int* replaced) {
+  std::string out;
+  out.reserve(in.size());
+  for (size_t i = 0; i < in.size();) {
+    char32_t cp = 0;
+    const size_t n = DecodeUtf8(in, i, &cp);
+    if (n == 0 || !XmlAllowed(cp)) {
+      out += "\xEF\xBF\xBD";  // U+FFFD
+      if (replaced) ++*replaced;
+      i += n == 0 ? 1 : n;
+      continue;
+    }
+    out.append(in, i, n);
+    i += n;
+  }
+  return out;
+}
+
+
 std::string FormatFixed(double value, int decimals) {
   IK_CHECK_MSG(std::isfinite(value), "non-finite number cannot be written");
   char buf[64];
@@ -180,7 +232,7 @@ std::string BuildingToJson(const Building& b) {
   json root = {{"schema_version", kNativeSchemaVersion},
                {"format", "indoorkit"},
                {"building", jb}};
-  return root.dump(1) + "\n";
+  return root.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 void WriteBuilding(const Building& b, const std::string& path) {

@@ -586,7 +586,8 @@ const OsmBuilding& SelectBuildingNear(const OsmData& data, double lat, double lo
 }
 
 namespace {
-std::string XmlAttrEscape(const std::string& s) {
+std::string XmlAttrEscape(const std::string& raw) {
+  const std::string s = XmlSafeText(raw);
   std::string out;
   for (unsigned char c : s) {
     switch (c) {

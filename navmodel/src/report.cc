@@ -83,6 +83,7 @@ const CodeInfo kCodes[] = {
     {Code::kExportTextReplaced, "EXPORT_TEXT_REPLACED", "characters XML cannot carry (invalid UTF-8, control characters) were replaced by U+FFFD"},
     {Code::kExportNoFootprint, "EXPORT_NO_FOOTPRINT", "the building has no footprint: no exterior shell is written"},
     {Code::kExportOpeningNarrowed, "EXPORT_OPENING_NARROWED", "an opening wider than its wall face was narrowed to fit"},
+    {Code::kExportNotCarried, "EXPORT_NOT_CARRIED", "elements the format has no place for were left out (e.g. windows in IndoorGML)"},
 };
 }  // namespace
 

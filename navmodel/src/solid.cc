@@ -95,15 +95,10 @@ std::vector<SolidFinding> ValidateShell(const Shell& shell, const SolidCheckOpti
           break;
         }
     }
-    const Vec3 n = FaceNormal(f);
-    if (n.squaredNorm() == 0) {
-      add(SolidError::kTooFewPoints, id, "degenerate ring (zero area)");
-      rings_ok = false;
-      continue;
-    }
     // Planarity: distance of every vertex from the least-squares plane.
     std::vector<Vec3> pts;
     for (const Ring3* r : rings) pts.insert(pts.end(), r->begin(), r->end());
+    if (pts.size() < 3) continue;
     Vec3 c = Vec3::Zero();
     for (const auto& p : pts) c += p;
     c /= static_cast<double>(pts.size());
@@ -116,9 +111,19 @@ std::vector<SolidFinding> ValidateShell(const Shell& shell, const SolidCheckOpti
     if (dmax > opt.planarity_tolerance_m)
       add(SolidError::kNonPlanarDistancePlane, id,
           "a vertex lies " + std::to_string(dmax) + " m from the polygon's plane");
+    // A ring whose area cancels out (a bow tie) has no Newell normal: use the plane's.
+    Vec3 n = FaceNormal(f);
+    const bool degenerate = n.squaredNorm() == 0;
+    if (degenerate) n = pn;
     // Self-intersections and ring interactions, in the plane.
     const Ring outer2 = Project(f.outer, n);
-    if (RingSelfIntersects(outer2)) add(SolidError::kRingSelfIntersection, id, "outer ring self-intersects");
+    if (RingSelfIntersects(outer2)) {
+      add(SolidError::kRingSelfIntersection, id, "outer ring self-intersects");
+      rings_ok = false;
+    } else if (degenerate) {
+      add(SolidError::kTooFewPoints, id, "degenerate ring (zero area)");
+      rings_ok = false;
+    }
     for (const auto& h : f.holes) {
       const Ring h2 = Project(h, n);
       if (RingSelfIntersects(h2)) add(SolidError::kRingSelfIntersection, id, "inner ring self-intersects");

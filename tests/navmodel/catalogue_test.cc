@@ -28,7 +28,9 @@ TEST(Catalogue, EveryFixtureIsIndexed) {
   const std::string index = ReadFileToString(test::DataPath("README.md"));
   for (const auto& e : std::filesystem::recursive_directory_iterator(test::DataPath(""))) {
     if (!e.is_regular_file() || e.path().filename() == "README.md") continue;
-    const std::string rel = std::filesystem::relative(e.path(), test::DataPath("")).string();
+    std::string rel = std::filesystem::relative(e.path(), test::DataPath("")).string();
+    // The schema tree is one entry, indexed in its own README (schemas/README.md).
+    if (rel.rfind("schemas/", 0) == 0) rel = "schemas/";
     EXPECT_NE(index.find("`" + rel + "`"), std::string::npos) << "tests/data/README.md does not list " << rel;
   }
   std::istringstream in(index);

@@ -35,5 +35,8 @@ void WriteFileAtomic(const std::string& path, const std::string& content);
 /// Number formatting shared by the text writers: fixed `decimals`, no "-0", throws
 /// CheckError on NaN or infinity.
 std::string FormatFixed(double value, int decimals);
+/// `in` as valid UTF-8 holding only characters XML 1.0 allows: each invalid byte sequence
+/// or forbidden control character becomes U+FFFD, counted in *replaced if given.
+std::string XmlSafeText(const std::string& in, int* replaced = nullptr);
 
 }  // namespace indoorkit

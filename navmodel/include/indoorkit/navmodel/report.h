@@ -83,6 +83,7 @@ enum class Code : int {
   kExportTextReplaced = 1504,
   kExportNoFootprint = 1505,
   kExportOpeningNarrowed = 1506,
+  kExportNotCarried = 1507,
 };
 
 /// Short stable name of a code ("RING_SELF_INTERSECTION"); "UNKNOWN" if not in the catalogue.
