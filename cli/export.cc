@@ -22,7 +22,10 @@ std::function<int()> SetupExport(CLI::App* app) {
   std::string footer = "Formats:\n";
   for (const auto& f : ExportFormats()) footer += "  " + f.name + " (" + f.extension + "): " + f.description + "\n";
   footer += "Examples:\n  indoorkit export model.indoor.json --format geojson -o model.geojson\n"
-            "  indoorkit export model.indoor.json -f geojson -f native -o out/\n";
+            "  indoorkit export model.indoor.json -f citygml2 -f indoorgml -f gltf -o out/\n"
+            "Coordinates: CityGML, CityJSON and IndoorGML in the UTM/UPS zone of the model (EPSG\n"
+            "258zz in Europe), GeoJSON and OSM in WGS84, glTF/OBJ in local metres (y up).\n"
+            "See docs/exports.md for what each format carries.\n";
   app->footer(footer);
   return [a]() {
     Report report;

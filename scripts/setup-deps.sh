@@ -13,7 +13,7 @@ core=(
   libgtest-dev libgmock-dev libbenchmark-dev libosmium2-dev libprotozero-dev
 )
 tools=(
-  gdal-bin assimp-utils python3 python3-networkx
+  gdal-bin assimp-utils libassimp-dev python3 python3-networkx
   postgresql-15 postgresql-15-postgis-3 postgresql-15-pgrouting
 )
 

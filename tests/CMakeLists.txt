@@ -13,7 +13,7 @@ indoorkit_add_test(NAME osm_tests LABELS unit data
 
 indoorkit_add_test(NAME export_tests LABELS unit
   SOURCES export/geojson_test.cc export/formats_test.cc
-  DEPS indoorkit::export indoorkit::samples LibXml2::LibXml2 nlohmann_json::nlohmann_json)
+  DEPS indoorkit::export indoorkit::samples indoorkit::plans LibXml2::LibXml2 nlohmann_json::nlohmann_json)
 
 indoorkit_add_test(NAME samples_tests LABELS unit
   SOURCES samples/generator_test.cc
@@ -46,4 +46,18 @@ if(INDOORKIT_BUILD_BENCHMARKS)
   add_executable(plan_bench bench/plan_bench.cc)
   target_link_libraries(plan_bench PRIVATE indoorkit::plans indoorkit::samples nlohmann_json::nlohmann_json)
   indoorkit_warnings(plan_bench)
+  add_executable(export_bench bench/export_bench.cc)
+  target_link_libraries(export_bench PRIVATE indoorkit::export indoorkit::samples nlohmann_json::nlohmann_json)
+  indoorkit_warnings(export_bench)
+endif()
+
+# docs/ pictures of exports as a real glTF importer (assimp) reads them, drawn offscreen by
+# OSMesa; built when both are installed (scripts/make-doc-images.sh runs it).
+find_package(assimp QUIET)
+find_library(OSMESA_LIBRARY OSMesa)
+find_library(GLU_LIBRARY GLU)
+if(assimp_FOUND AND OSMESA_LIBRARY AND GLU_LIBRARY)
+  add_executable(render_glb tools/render_glb.cc)
+  target_link_libraries(render_glb PRIVATE assimp::assimp ${OSMESA_LIBRARY} ${GLU_LIBRARY} opencv_imgcodecs opencv_imgproc opencv_core)
+  target_include_directories(render_glb PRIVATE ${OpenCV_INCLUDE_DIRS})
 endif()

@@ -1,6 +1,6 @@
 // Triangle meshes for viewers: glTF 2.0 binary (.glb) and Wavefront OBJ (+ .mtl).
-// A mesh per space (its closed prism), a mesh per wall (the wall's centre line widened by
-// its thickness), a floor slab per storey. Local metres, y up (x east, y up, z south), as
+// A mesh per space (its closed prism), the walls of each storey (each wall's centre line
+// widened by its thickness) and a floor slab per storey. Local metres, y up (x east, y up, z south), as
 // glTF prescribes; OBJ uses the same axes. Planar faces with holes are triangulated by a
 // constrained Delaunay triangulation (CGAL), keeping only the triangles inside the face.
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -39,9 +39,9 @@ struct Material {
 };
 const std::vector<Material>& Materials() {
   static const std::vector<Material> m = {
-      {"room", 0.93f, 0.89f, 0.80f},   {"corridor", 0.80f, 0.88f, 0.95f}, {"stairs", 0.95f, 0.78f, 0.55f},
-      {"elevator", 0.75f, 0.70f, 0.90f}, {"shaft", 0.6f, 0.6f, 0.6f},     {"unknown", 0.85f, 0.85f, 0.85f},
-      {"wall", 0.55f, 0.55f, 0.58f},   {"floor", 0.70f, 0.68f, 0.64f}};
+      {"room", 0.96f, 0.84f, 0.62f},   {"corridor", 0.62f, 0.80f, 0.95f}, {"stairs", 0.95f, 0.55f, 0.35f},
+      {"elevator", 0.70f, 0.60f, 0.90f}, {"shaft", 0.55f, 0.55f, 0.55f},   {"unknown", 0.85f, 0.85f, 0.85f},
+      {"wall", 0.45f, 0.45f, 0.48f},   {"floor", 0.70f, 0.68f, 0.64f}};
   return m;
 }
 int MaterialIndex(const std::string& name) {
@@ -106,8 +106,16 @@ void AddFace(const Face& face, Mesh* m, size_t* fallbacks) {
   };
   push_ring(face.outer);
   for (const auto& h : face.holes) push_ring(h);
-  if (face.holes.empty() && face.outer.size() == 3) {
-    tris.push_back({0, 1, 2});
+  // Convex faces without holes (every wall, most rooms) are fanned; the rest go to CGAL.
+  bool convex = face.holes.empty() && face.outer.size() >= 3;
+  for (size_t i = 0; convex && i < face.outer.size(); ++i) {
+    const size_t k = face.outer.size();
+    const Vec2 a = Project(face.outer[i], axis, flip), b = Project(face.outer[(i + 1) % k], axis, flip),
+               c = Project(face.outer[(i + 2) % k], axis, flip);
+    convex = (b - a).x() * (c - b).y() - (b - a).y() * (c - b).x() > 1e-12;
+  }
+  if (convex) {
+    for (size_t i = 1; i + 1 < face.outer.size(); ++i) tris.push_back({0, static_cast<int>(i), static_cast<int>(i + 1)});
   } else {
     try {
       CDT cdt;
@@ -163,18 +171,19 @@ std::vector<Mesh> BuildMeshes(const Building& b, Report* report) {
   }
   for (const Storey* st : SortedStoreys(b)) {
     const double z0 = st->elevation_m;
+    // All walls of a storey in one mesh: thousands of wall meshes would only cost draw calls.
+    Mesh walls;
+    walls.name = "walls " + std::to_string(st->index);
+    walls.material = MaterialIndex("wall");
     for (const auto& w : st->walls) {
       const Vec2 d = w.end - w.start;
       if (d.norm() < 1e-3 || w.thickness_m <= 0) continue;
       const Vec2 n = Vec2(-d.y(), d.x()).normalized() * (w.thickness_m / 2);
       Polygon box{{w.start - n, w.end - n, w.end + n, w.start + n}, {}};
-      Mesh m;
-      m.name = "wall " + w.id;
-      m.material = MaterialIndex("wall");
       for (const auto& f : ExtrudePolygon(box, z0, z0 + (w.height_m > 0 ? w.height_m : st->height_m)))
-        AddFace(f, &m, &fallbacks);
-      meshes.push_back(std::move(m));
+        AddFace(f, &walls, &fallbacks);
     }
+    meshes.push_back(std::move(walls));
     if (!b.footprint.outer.empty()) {
       Mesh m;
       m.name = "floor " + std::to_string(st->index) + (st->name.empty() ? "" : " " + st->name);

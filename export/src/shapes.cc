@@ -67,9 +67,16 @@ std::vector<const Storey*> SortedStoreys(const Building& b) {
 
 namespace {
 
+bool Valid(const Polygon& p) {
+  if (RingSelfIntersects(p.outer)) return false;
+  for (const auto& h : p.holes)
+    if (RingSelfIntersects(h)) return false;
+  return true;
+}
+
 // Maps a polygon to the output frame and drops what collapses there (repeated vertices,
 // rings of fewer than 3 points or no area). Returns false if the outer ring collapses.
-bool MapPolygon(const Polygon& in, const Frame& frame, Polygon* out) {
+bool MapPolygonOnce(const Polygon& in, const Frame& frame, Polygon* out) {
   auto ring = [&](const Ring& r) {
     Ring m;
     for (const auto& p : r) {
@@ -87,6 +94,27 @@ bool MapPolygon(const Polygon& in, const Frame& frame, Polygon* out) {
     if (m.size() >= 3 && std::abs(SignedArea(m)) >= 1e-6) out->holes.push_back(std::move(m));
   }
   Orient(out);
+  return true;
+}
+
+// As MapPolygonOnce; a ring that crosses itself (in the model, or once rounded) is
+// replaced by the largest part of the polygon's union with itself, which is valid.
+bool MapPolygon(const Polygon& in, const Frame& frame, Polygon* out, bool* repaired = nullptr) {
+  if (!MapPolygonOnce(in, frame, out)) return false;
+  if (Valid(*out)) return true;
+  // The largest simple loop of the outer ring; holes that cross themselves or leave it go.
+  std::vector<Ring> loops = SplitSelfIntersections(out->outer);
+  if (loops.empty()) return false;
+  std::sort(loops.begin(), loops.end(),
+            [](const Ring& a, const Ring& b) { return std::abs(SignedArea(a)) > std::abs(SignedArea(b)); });
+  Polygon part{loops[0], {}};
+  for (const auto& h : out->holes)
+    if (!RingSelfIntersects(h) && PointInRing(h[0], part.outer)) part.holes.push_back(h);
+  Polygon fixed;
+  const Frame local = Frame::Local(frame.decimals());  // already in the output frame: round only
+  if (!MapPolygonOnce(part, local, &fixed) || !Valid(fixed)) return false;
+  *out = std::move(fixed);
+  if (repaired) *repaired = true;
   return true;
 }
 
@@ -149,12 +177,17 @@ BuildingShape BuildShapes(const Building& b, const Frame& frame, Report* report)
     std::vector<size_t> first_index;  // space index in out.spaces per st->spaces entry
     for (const auto& sp : st->spaces) {
       Polygon p;
-      if (z1 <= z0 || !MapPolygon(sp.polygon, frame, &p)) {
+      bool repaired = false;
+      if (z1 <= z0 || !MapPolygon(sp.polygon, frame, &p, &repaired)) {
         if (report)
           report->Add(Code::kExportSpaceSkipped, Severity::kWarning, "export", sp.id,
                       "space polygon (or storey height) collapses at the written precision; left out");
         continue;
       }
+      if (repaired && report)
+        report->Add(Code::kExportSpaceRepaired, Severity::kWarning, "export", sp.id,
+                    "self-intersecting polygon; its largest valid part (" + FormatFixed(Area(p), 2) + " m2 of " +
+                        FormatFixed(Area(sp.polygon), 2) + " m2) is written");
       SpaceShape s;
       s.storey = st;
       s.space = &sp;

@@ -147,6 +147,52 @@ bool SegmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& 
   return false;
 }
 
+std::vector<Ring> SplitSelfIntersections(const Ring& ring, double tol) {
+  const size_t n = ring.size();
+  if (n < 3) return {};
+  // 1. Node the ring: every proper crossing becomes a vertex on both edges.
+  std::vector<std::vector<std::pair<double, Vec2>>> on_edge(n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;
+      const Vec2 &a = ring[i], &b = ring[(i + 1) % n], &c = ring[j], &d = ring[(j + 1) % n];
+      const Vec2 r = b - a, q = d - c;
+      const double den = r.x() * q.y() - r.y() * q.x();
+      if (std::abs(den) < 1e-18) continue;
+      const Vec2 ac = c - a;
+      const double t = (ac.x() * q.y() - ac.y() * q.x()) / den, u = (ac.x() * r.y() - ac.y() * r.x()) / den;
+      if (t < -1e-12 || t > 1 + 1e-12 || u < -1e-12 || u > 1 + 1e-12) continue;
+      const Vec2 x = a + t * r;
+      on_edge[i].push_back({t, x});
+      on_edge[j].push_back({u, x});
+    }
+  Ring noded;
+  for (size_t i = 0; i < n; ++i) {
+    noded.push_back(ring[i]);
+    auto& pts = on_edge[i];
+    std::sort(pts.begin(), pts.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [t, x] : pts) noded.push_back(x);
+  }
+  noded = RemoveDuplicateVertices(noded, tol);
+  // 2. Walk; when a point repeats, the loop since its first visit is closed.
+  std::vector<Ring> loops;
+  Ring path;
+  for (const Vec2& p : noded) {
+    size_t k = path.size();
+    for (size_t m = 0; m < path.size(); ++m)
+      if ((path[m] - p).norm() <= std::max(tol, 1e-9)) k = m;
+    if (k < path.size()) {
+      Ring loop(path.begin() + static_cast<long>(k), path.end());
+      path.resize(k + 1);
+      if (loop.size() >= 3 && std::abs(SignedArea(loop)) > 1e-9) loops.push_back(std::move(loop));
+    } else {
+      path.push_back(p);
+    }
+  }
+  if (path.size() >= 3 && std::abs(SignedArea(path)) > 1e-9) loops.push_back(std::move(path));
+  return loops;
+}
+
 bool RingSelfIntersects(const Ring& ring) {
   const size_t n = ring.size();
   if (n < 4) return false;

@@ -84,6 +84,7 @@ const CodeInfo kCodes[] = {
     {Code::kExportNoFootprint, "EXPORT_NO_FOOTPRINT", "the building has no footprint: no exterior shell is written"},
     {Code::kExportOpeningNarrowed, "EXPORT_OPENING_NARROWED", "an opening wider than its wall face was narrowed to fit"},
     {Code::kExportNotCarried, "EXPORT_NOT_CARRIED", "elements the format has no place for were left out (e.g. windows in IndoorGML)"},
+    {Code::kExportSpaceRepaired, "EXPORT_SPACE_REPAIRED", "a self-intersecting space polygon was made valid (its largest valid part) before it was written"},
 };
 }  // namespace
 

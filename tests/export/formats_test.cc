@@ -17,6 +17,7 @@
 #include "indoorkit/navmodel/io.h"
 #include "indoorkit/navmodel/osm.h"
 #include "indoorkit/navmodel/solid.h"
+#include "indoorkit/plans/plan.h"
 #include "indoorkit/samples/generator.h"
 #include "indoorkit/samples/grid.h"
 #include "xsd.h"
@@ -185,9 +186,7 @@ TEST_P(AllFormats, ValidSolidsRoundTripAndDeterminism) {
   EXPECT_EQ(length, glb.size());
   const auto gj = nlohmann::json::parse(glb.substr(20, json_len));
   const size_t meshes = gj["meshes"].size();
-  size_t walls = 0;
-  for (const auto& s : b.storeys) walls += s.walls.size();
-  EXPECT_EQ(meshes, b.SpaceCount() + walls + b.storeys.size());
+  EXPECT_EQ(meshes, b.SpaceCount() + 2 * b.storeys.size()) << "a mesh per space, walls and floor per storey";
   if (Have("assimp")) {
     for (const char* ext : {".glb", ".obj"}) {
       const auto r = test::Run("assimp info " + (dir / (std::string("m") + ext)));
@@ -368,6 +367,64 @@ TEST(Exports, RoomWithHoleStaysOneValidSolid) {
   size_t holes = 0;
   for (const auto& p : osm.indoor_parts) holes += p.polygon.holes.size();
   EXPECT_EQ(holes, 1u) << "written as a multipolygon relation";
+}
+
+}  // namespace
+}  // namespace indoorkit
+
+namespace indoorkit {
+namespace {
+
+// The output of `indoorkit plan` (the bundled 2 MP samples, one per style): every export
+// is schema-valid and its solids pass the checks; what cannot be placed is reported.
+class PlanOutput : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PlanOutput, ExportsAreValid) {
+  const std::string world = test::SourcePath(std::string("samples/worlds/") + GetParam());
+  const std::string bytes = ReadFileToString(world + "/photo.jpg");
+  const OsmData osm = ReadOsm(world + "/neighbourhood.osm");
+  Report plan_report;
+  const PlanResult r = RunPlanPipeline(std::vector<uint8_t>(bytes.begin(), bytes.end()), "photo.jpg", &osm, {}, &plan_report);
+  ASSERT_GT(r.building.SpaceCount(), 0u);
+  test::TempDir dir;
+  Report report;
+  for (const auto& f : ExportFormats())
+    if (r.georeferenced || (f.name != "osm" && f.name != "geojson"))
+      ExportBuilding(r.building, f.name, dir / ("m" + f.extension), &report);
+  ExpectValid(dir / "m.citygml2.gml", "opengis/citygml/profiles/base/2.0/CityGML.xsd");
+  ExpectValid(dir / "m.citygml3.gml", "citygml3/citygml3-building.xsd");
+  ExpectValid(dir / "m.indoorgml.gml", "opengis/indoorgml/1.0/indoorgmlnavi.xsd");
+  size_t skipped_spaces = report.Count(Code::kExportSpaceSkipped) / 4;  // once per solid format
+  for (const char* ext : {".citygml2.gml", ".citygml3.gml", ".city.json", ".indoorgml.gml"}) {
+    const ExportContents c = ReadExport(dir / (std::string("m") + ext));
+    EXPECT_TRUE(c.problems.empty()) << ext << ": " << (c.problems.empty() ? "" : c.problems[0]);
+    EXPECT_EQ(c.rooms.size() + skipped_spaces, r.building.SpaceCount()) << ext;
+    for (const auto& room : c.rooms) {
+      const auto e = ValidateShell(room.shell);
+      EXPECT_TRUE(e.empty()) << ext << " " << room.id << ": " << static_cast<int>(e[0].code) << " " << e[0].message;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, PlanOutput, ::testing::Values("din-rect", "fr-L", "ru-courtyard", "cad-U"));
+
+}  // namespace
+}  // namespace indoorkit
+
+namespace indoorkit {
+namespace {
+
+TEST(Exports, RepairsASelfIntersectingSpaceAndSaysSo) {
+  Building b = samples::GridBuilding(1, 4);
+  Ring& r = b.storeys[0].spaces[1].polygon.outer;  // a rectangle with a spike that crosses its base
+  r.push_back(Vec2((r[0].x() + r[1].x()) / 2, r[0].y() - 0.5));
+  test::TempDir dir;
+  Report report;
+  ExportBuilding(b, "citygml2", dir / "m.gml", &report);
+  EXPECT_EQ(report.Count(Code::kExportSpaceRepaired), 1u);
+  const ExportContents c = ReadExport(dir / "m.gml");
+  ASSERT_EQ(c.rooms.size(), b.SpaceCount());
+  for (const auto& room : c.rooms) EXPECT_TRUE(ValidateShell(room.shell).empty()) << room.id;
 }
 
 }  // namespace

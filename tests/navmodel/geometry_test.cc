@@ -71,3 +71,30 @@ TEST(Geometry, InteriorPointOfUShapeIsInside) {
 
 }  // namespace
 }  // namespace indoorkit
+
+namespace indoorkit {
+namespace {
+
+TEST(Geometry, SplitSelfIntersectionsCutsAFigureEightIntoTwoLoops) {
+  const Ring eight{{0, 0}, {2, 2}, {2, 0}, {0, 2}};  // crosses at (1, 1)
+  const auto loops = SplitSelfIntersections(eight);
+  ASSERT_EQ(loops.size(), 2u);
+  EXPECT_NEAR(std::abs(SignedArea(loops[0])) + std::abs(SignedArea(loops[1])), 2.0, 1e-12);
+  for (const auto& l : loops) EXPECT_FALSE(RingSelfIntersects(l));
+  const Ring square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const auto same = SplitSelfIntersections(square);
+  ASSERT_EQ(same.size(), 1u);
+  EXPECT_NEAR(SignedArea(same[0]), 1.0, 1e-12);
+  // A spike through the base: the square survives as the largest loop.
+  const Ring spike{{0, 0}, {4, 0}, {4, 4}, {0, 4}, {2, -1}};
+  const auto parts = SplitSelfIntersections(spike);
+  double best = 0;
+  for (const auto& p : parts) {
+    EXPECT_FALSE(RingSelfIntersects(p));
+    best = std::max(best, std::abs(SignedArea(p)));
+  }
+  EXPECT_GT(best, 12.0);
+}
+
+}  // namespace
+}  // namespace indoorkit

@@ -48,6 +48,12 @@ double DistanceToBoundary(const Vec2& p, const Polygon& polygon);
 bool SegmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 /// True if the ring crosses or touches itself anywhere except between consecutive edges.
 bool RingSelfIntersects(const Ring& ring);
+/// Splits a ring that crosses or touches itself into simple loops: intersections become
+/// vertices, and each time the walk returns to a point already on it the loop closed there
+/// is cut off. Loops of (almost) no area are dropped; the rest keep their direction, so a
+/// figure-eight gives one counter-clockwise and one clockwise loop. A simple ring comes
+/// back unchanged. O(n^2), for repairs, not hot paths.
+std::vector<Ring> SplitSelfIntersections(const Ring& ring, double tol_m = 1e-9);
 /// Returns a copy with consecutive duplicate vertices (closer than tol_m) and a closing
 /// repeat removed.
 Ring RemoveDuplicateVertices(const Ring& ring, double tol_m = 1e-9);

@@ -84,6 +84,7 @@ enum class Code : int {
   kExportNoFootprint = 1505,
   kExportOpeningNarrowed = 1506,
   kExportNotCarried = 1507,
+  kExportSpaceRepaired = 1508,
 };
 
 /// Short stable name of a code ("RING_SELF_INTERSECTION"); "UNKNOWN" if not in the catalogue.
