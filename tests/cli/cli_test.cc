@@ -87,6 +87,32 @@ TEST(Cli, SimulateInfoValidateExportEval) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_TRUE(std::filesystem::exists(dir / "out/truth.geojson"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out/truth.indoor.json"));
+  // Every format at once.
+  r = Cli("export " + (dir / "w/truth.indoor.json") +
+          " -f citygml2 -f citygml3 -f cityjson -f indoorgml -f osm -f gltf -f obj -o " + (dir / "all"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  for (const char* f : {"truth.citygml2.gml", "truth.citygml3.gml", "truth.city.json", "truth.indoorgml.gml",
+                        "truth.osm", "truth.glb", "truth.obj", "truth.mtl"})
+    EXPECT_TRUE(std::filesystem::exists(dir / (std::string("all/") + f))) << f;
+  // An unknown format is a usage error.
+  r = Cli("export " + (dir / "w/truth.indoor.json") + " -f shapefile -o " + (dir / "x.shp"));
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.shp"));
+}
+
+TEST(Cli, ExportIsAllOrNothingAndNamesTheProblem) {
+  test::TempDir dir;
+  ASSERT_EQ(Cli("simulate --seed 6 --no-photo -o " + (dir / "w")).exit_code, 0);
+  // A model without georeference: CityGML is written (local), OSM is refused, so nothing stays.
+  std::ifstream in(dir / "w/truth.indoor.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["building"].erase("georeference");
+  std::ofstream(dir / "local.indoor.json") << j.dump();
+  const auto r = Cli("export " + (dir / "local.indoor.json") + " -f citygml2 -f osm -o " + (dir / "out"));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("not georeferenced"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/local.citygml2.gml")) << "the first file is removed again";
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/local.osm"));
 }
 
 TEST(Cli, ValidateFindsBrokenModelsAndExitsTwo) {
