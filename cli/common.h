@@ -54,6 +54,8 @@ std::function<int()> SetupValidate(CLI::App* app);
 std::function<int()> SetupEval(CLI::App* app);
 std::function<int()> SetupExport(CLI::App* app);
 std::function<int()> SetupPlan(CLI::App* app);
+std::function<int()> SetupRoute(CLI::App* app);
+std::function<int()> SetupEvacuate(CLI::App* app);
 
 /// "1-50", "3", "1-5,9,20-22" -> seeds. Throws CheckError with a clear message.
 std::vector<uint64_t> ParseSeedList(const std::string& text);

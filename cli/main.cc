@@ -22,7 +22,9 @@ int main(int argc, char** argv) {
       {"info", "Summarise a model (.indoor.json, .geojson) or an OSM file", SetupInfo},
       {"validate", "Check a model's invariants and list the findings with their codes", SetupValidate},
       {"eval", "Score a predicted model against truth, or benchmark over generated worlds", SetupEval},
-      {"export", "Write a model in a standard format (geojson, ...)", SetupExport},
+      {"export", "Write a model in standard formats (CityGML, CityJSON, IndoorGML, OSM, glTF, graphs, ...)", SetupExport},
+      {"route", "Shortest route between rooms, points or the nearest exit, with turn-by-turn instructions", SetupRoute},
+      {"evacuate", "The nearest exit and route from every space (table, GeoJSON)", SetupEvacuate},
   };
   CLI::App app{"IndoorKit " INDOORKIT_VERSION
                " - evacuation-plan photos to georeferenced 3D indoor models.\n"

@@ -18,7 +18,7 @@ const char* SeverityName(Severity s);
 
 /// Stable numeric codes. Never renumber; add new ones at the end of their range.
 /// 1xx ring, 2xx polygon, 3xx space layout, 4xx openings, 5xx ids and references,
-/// 6xx stairs, 7xx storeys, 8xx georeference, 10xx OSM input, 11xx native file,
+/// 6xx stairs, 7xx storeys, 8xx georeference, 9xx navigation graph, 10xx OSM input, 11xx native file,
 /// 12xx generator, 13xx evaluation, 14xx plan pipeline, 15xx export.
 enum class Code : int {
   kRingTooFewPoints = 101,
@@ -49,6 +49,11 @@ enum class Code : int {
   kStoreysOverlap = 702,
   kStoreyDuplicateIndex = 703,
   kGeoreferenceInvalid = 801,
+  kGraphSpaceUnreachable = 901,
+  kGraphDoorUnplaced = 902,
+  kGraphSpaceDisconnected = 903,
+  kGraphNoCentreline = 904,
+  kGraphStairsUnlinked = 905,
   kOsmMissingNode = 1001,
   kOsmUnclosedRing = 1002,
   kOsmMissingMember = 1003,
