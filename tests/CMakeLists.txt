@@ -15,6 +15,12 @@ indoorkit_add_test(NAME export_tests LABELS unit
   SOURCES export/geojson_test.cc export/formats_test.cc
   DEPS indoorkit::export indoorkit::samples indoorkit::plans LibXml2::LibXml2 nlohmann_json::nlohmann_json)
 
+# Routing scenarios and agreement with networkx and pgRouting (a throw-away PostgreSQL
+# server on loopback, tests/routing/pg_harness.sh).
+indoorkit_add_test(NAME routing_tests LABELS unit
+  SOURCES routing/routing_test.cc
+  DEPS indoorkit::navmodel indoorkit::export indoorkit::samples)
+
 indoorkit_add_test(NAME samples_tests LABELS unit
   SOURCES samples/generator_test.cc
   DEPS indoorkit::samples opencv_imgcodecs opencv_core)

@@ -19,7 +19,11 @@ const std::vector<ExportFormat>& ExportFormats() {
       {"indoorgml", ".indoorgml.gml", "IndoorGML 1.0: cell spaces and boundaries, space layer with states and transitions"},
       {"osm", ".osm", "OSM XML, Simple Indoor Tagging (indoor=room|corridor|area|door, level, ref, name)"},
       {"gltf", ".glb", "glTF 2.0 binary: a mesh per space, walls with thickness, floor slabs (y up, local metres)"},
-      {"obj", ".obj", "Wavefront OBJ with an .mtl: the same meshes as gltf (z up, local metres)"},
+      {"obj", ".obj", "Wavefront OBJ with an .mtl: the same meshes as gltf (y up, local metres)"},
+      {"graphml", ".graphml", "the walkable network as GraphML (networkx, Gephi, yEd): nodes, edges with length_m, time_s, flags"},
+      {"graph-geojson", ".graph.geojson", "the walkable network as GeoJSON points and lines (WGS84)"},
+      {"pgrouting", ".pgrouting.sql", "SQL that creates and fills a pgRouting edge table (id, source, target, cost, reverse_cost, geom)"},
+      {"osm-routing", ".routing.osm", "the walkable network as OSM footways and steps with level tags"},
   };
   return formats;
 }
@@ -43,6 +47,10 @@ void ExportBuilding(const Building& b, const std::string& format, const std::str
   else if (f.name == "osm") exporter::WriteOsmIndoor(b, path, report);
   else if (f.name == "gltf") exporter::WriteGlb(b, path, report);
   else if (f.name == "obj") exporter::WriteObj(b, path, report);
+  else if (f.name == "graphml") exporter::WriteGraphMl(b, path, report);
+  else if (f.name == "graph-geojson") exporter::WriteGraphGeoJson(b, path, report);
+  else if (f.name == "pgrouting") exporter::WritePgRouting(b, path, report);
+  else if (f.name == "osm-routing") exporter::WriteOsmRouting(b, path, report);
 }
 
 Building ReadModel(const std::string& path, Report* report) {

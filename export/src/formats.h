@@ -14,5 +14,9 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report);
 void WriteOsmIndoor(const Building& b, const std::string& path, Report* report);
 void WriteGlb(const Building& b, const std::string& path, Report* report);
 void WriteObj(const Building& b, const std::string& path, Report* report);
+void WriteGraphMl(const Building& b, const std::string& path, Report* report);
+void WriteGraphGeoJson(const Building& b, const std::string& path, Report* report);
+void WritePgRouting(const Building& b, const std::string& path, Report* report);
+void WriteOsmRouting(const Building& b, const std::string& path, Report* report);
 
 }  // namespace indoorkit::exporter
