@@ -55,6 +55,10 @@ if(INDOORKIT_BUILD_BENCHMARKS)
   add_executable(export_bench bench/export_bench.cc)
   target_link_libraries(export_bench PRIVATE indoorkit::export indoorkit::samples nlohmann_json::nlohmann_json)
   indoorkit_warnings(export_bench)
+  add_executable(routing_bench bench/routing_bench.cc)
+  target_link_libraries(routing_bench PRIVATE indoorkit::export indoorkit::samples nlohmann_json::nlohmann_json)
+  target_compile_definitions(routing_bench PRIVATE INDOORKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  indoorkit_warnings(routing_bench)
 endif()
 
 # docs/ pictures of exports as a real glTF importer (assimp) reads them, drawn offscreen by

@@ -1,6 +1,7 @@
 // IndoorGML 1.0 writer (core + navigation modules), the "thick door" encoding:
 //  - a cell per space: navi:GeneralSpace (rooms), navi:TransitionSpace (corridors, stairs,
 //    elevators), core:CellSpace (shafts: not navigable);
+//  - stairs and lifts between storeys as in the router's dual graph (BuildDualGraph);
 //  - a cell per door (navi:ConnectionSpace) and per exit (navi:AnchorSpace): a box through
 //    the wall;
 //  - a navi:ConnectionBoundary where a door cell meets a space (the door's face in that
@@ -14,6 +15,7 @@
 
 #include "formats.h"
 #include "gml_common.h"
+#include "indoorkit/navmodel/graph.h"
 #include "indoorkit/navmodel/io.h"
 
 namespace indoorkit::exporter {
@@ -148,26 +150,20 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
       connect(space_cell.at({s.storey, s.space->id}), it->second, of.face, bid + "_" + o.id + "_" + s.space->id);
     }
 
-  // Stacked stairs: the lower stair cell meets the upper one at the upper floor.
-  for (const Storey* st : SortedStoreys(b))
-    for (const auto& stair : st->stairs) {
-      const auto lower = space_cell.find({st, stair.space});
-      const Storey* up = b.FindStorey(stair.to_storey);
-      if (lower == space_cell.end() || !up) continue;
-      const SpaceShape& ls = *cells[lower->second].space;
-      int best = -1;
-      double best_area = 0;
-      for (const auto& [key, ci] : space_cell) {
-        if (key.first != up || cells[ci].space->space->kind != SpaceKind::kStairs) continue;
-        const double area = IntersectionArea(cells[ci].space->space->polygon, ls.space->polygon);
-        if (area > best_area) {
-          best_area = area;
-          best = ci;
-        }
-      }
-      if (best < 0) continue;
-      connect(lower->second, best, cells[best].space->faces[0], bid + "_" + stair.id);
-    }
+  // Stairs and lifts between storeys, from the same dual graph the router uses
+  // (navmodel/graph.h): the lower cell meets the upper one at the upper cell's floor.
+  int vertical = 0;
+  for (const auto& link : BuildDualGraph(b)) {
+    if (link.kind == DualLink::Kind::kDoor) continue;
+    const Storey* sa = b.FindStorey(link.storey_a);
+    const Storey* sb = b.FindStorey(link.storey_b);
+    if (!sa || !sb) continue;
+    const auto lo = space_cell.find({sa, link.space_a}), hi = space_cell.find({sb, link.space_b});
+    if (lo == space_cell.end() || hi == space_cell.end()) continue;
+    const bool up = link.storey_b > link.storey_a;
+    const int lower = up ? lo->second : hi->second, upper = up ? hi->second : lo->second;
+    connect(lower, upper, cells[upper].space->faces[0], bid + "_" + link.via + "_" + std::to_string(++vertical));
+  }
 
   // Interior walls between two spaces: non-navigable boundaries on the centre line.
   for (const Storey* st : SortedStoreys(b))

@@ -516,8 +516,58 @@ std::vector<DualLink> BuildDualGraph(const Building& b) {
 
 // ------------------------------------------------------------------ routing
 
-Router::Router(const NavGraph& g)
-    : g_(g), dist_(g.nodes.size()), prev_edge_(g.nodes.size()), stamp_(g.nodes.size(), 0), goal_(g.nodes.size(), 0) {}
+Router::Router(const NavGraph& g, int landmarks)
+    : g_(g),
+      dist_(g.nodes.size()),
+      prev_edge_(g.nodes.size()),
+      stamp_(g.nodes.size(), 0),
+      settled_(g.nodes.size(), 0),
+      goal_(g.nodes.size(), 0) {
+  if (g.nodes.empty() || landmarks <= 0) return;
+  // Farthest-first landmarks: each the node farthest (by path) from those chosen so far.
+  std::vector<double> nearest(g.nodes.size(), std::numeric_limits<double>::infinity());
+  int next = 0;
+  {
+    const std::vector<double> d0 = Dijkstra(0);
+    double far = -1;
+    for (size_t i = 0; i < d0.size(); ++i)
+      if (std::isfinite(d0[i]) && d0[i] > far) far = d0[i], next = static_cast<int>(i);
+  }
+  for (int k = 0; k < landmarks; ++k) {
+    landmark_dist_.push_back(Dijkstra(next));
+    const auto& d = landmark_dist_.back();
+    double far = -1;
+    int pick = -1;
+    for (size_t i = 0; i < d.size(); ++i) {
+      if (std::isfinite(d[i])) nearest[i] = std::min(nearest[i], d[i]);
+      if (std::isfinite(nearest[i]) && nearest[i] > far) far = nearest[i], pick = static_cast<int>(i);
+    }
+    if (pick < 0 || far <= 0) break;
+    next = pick;
+  }
+}
+
+std::vector<double> Router::Dijkstra(int source) const {
+  std::vector<double> d(g_.nodes.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  d[source] = 0;
+  open.push({0, source});
+  while (!open.empty()) {
+    const auto [dv, v] = open.top();
+    open.pop();
+    if (dv > d[v]) continue;
+    for (uint32_t k = g_.offset[v]; k < g_.offset[v + 1]; ++k) {
+      const int w = static_cast<int>(g_.adj_node[k]);
+      const double nd = dv + g_.edges[g_.adj_edge[k]].length_m;
+      if (nd < d[w]) {
+        d[w] = nd;
+        open.push({nd, w});
+      }
+    }
+  }
+  return d;
+}
 
 RouteResult Router::Route(int from, int to, bool step_free) { return Search(from, {to}, step_free, true); }
 
@@ -531,23 +581,46 @@ RouteResult Router::Search(int from, const std::vector<int>& targets, bool step_
   if (from < 0 || from >= n || targets.empty()) return r;
   if (++now_ == 0) {
     std::fill(stamp_.begin(), stamp_.end(), 0);
+    std::fill(settled_.begin(), settled_.end(), 0);
     now_ = 1;
   }
   for (int t : targets)
     if (t >= 0 && t < n) goal_[t] = 1;
-  const Vec3 goal_pos = g_.nodes[targets[0] >= 0 ? targets[0] : 0].position;
-  auto h = [&](int v) { return astar ? (g_.nodes[v].position - goal_pos).norm() : 0.0; };
-  using Item = std::pair<double, int>;  // (f, node)
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  const int goal = targets[0] >= 0 && targets[0] < n ? targets[0] : 0;
+  const Vec3 goal_pos = g_.nodes[goal].position;
+  // Landmark bounds are valid for the full graph; a step-free search only removes edges,
+  // which can only lengthen paths, so they stay admissible.
+  std::vector<double>& lt = goal_landmark_;
+  lt.clear();
+  for (const auto& d : landmark_dist_) lt.push_back(d[goal]);
+  auto h = [&](int v) {
+    if (!astar) return 0.0;
+    double best = (g_.nodes[v].position - goal_pos).norm();
+    for (size_t k = 0; k < landmark_dist_.size(); ++k) {
+      const double dv = landmark_dist_[k][v];
+      if (std::isfinite(dv) && std::isfinite(lt[k])) best = std::max(best, std::abs(lt[k] - dv));
+    }
+    return best;
+  };
+  // A binary heap in a member vector: no allocation once warm.
+  std::vector<std::pair<double, int>>& heap = heap_;
+  heap.clear();
+  const auto cmp = std::greater<std::pair<double, int>>();
+  auto push = [&](double f, int v) {
+    heap.emplace_back(f, v);
+    std::push_heap(heap.begin(), heap.end(), cmp);
+  };
   stamp_[from] = now_;
   dist_[from] = 0;
   prev_edge_[from] = -1;
-  open.push({h(from), from});
+  push(h(from), from);
   int reached = -1;
-  while (!open.empty()) {
-    const auto [f, v] = open.top();
-    open.pop();
-    if (f - h(v) > dist_[v] + 1e-12) continue;  // stale
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), cmp);
+    const int v = heap.back().second;
+    heap.pop_back();
+    if (settled_[v] == now_) continue;  // consistent heuristic: the first pop is final
+    settled_[v] = now_;
     ++r.settled;
     if (goal_[v]) {
       reached = v;
@@ -557,12 +630,13 @@ RouteResult Router::Search(int from, const std::vector<int>& targets, bool step_
       const NavEdge& e = g_.edges[g_.adj_edge[k]];
       if (step_free && !e.accessible) continue;
       const int w = static_cast<int>(g_.adj_node[k]);
+      if (settled_[w] == now_) continue;
       const double d = dist_[v] + e.length_m;
       if (stamp_[w] != now_ || d < dist_[w] - 1e-12) {
         stamp_[w] = now_;
         dist_[w] = d;
         prev_edge_[w] = static_cast<int>(g_.adj_edge[k]);
-        open.push({d + h(w), w});
+        push(d + h(w), w);
       }
     }
   }

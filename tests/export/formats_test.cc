@@ -14,6 +14,7 @@
 #include "indoorkit/export/export.h"
 #include "indoorkit/export/readback.h"
 #include "indoorkit/navmodel/error.h"
+#include "indoorkit/navmodel/graph.h"
 #include "indoorkit/navmodel/io.h"
 #include "indoorkit/navmodel/osm.h"
 #include "indoorkit/navmodel/solid.h"
@@ -157,8 +158,8 @@ TEST_P(AllFormats, ValidSolidsRoundTripAndDeterminism) {
   for (const auto& s : b.storeys) {
     for (const auto& o : s.openings)
       if (o.kind != OpeningKind::kWindow) door_sides += (o.space_a.empty() ? 0 : 1) + (o.space_b.empty() ? 0 : 1);
-    for (const auto& st : s.stairs) stair_links += b.FindStorey(st.to_storey) ? 1 : 0;
   }
+  for (const auto& l : BuildDualGraph(b)) stair_links += l.kind != DualLink::Kind::kDoor ? 1 : 0;
   EXPECT_EQ(ig.transitions, door_sides + stair_links);
 
   // OSM: read back with the project's OSM reader.

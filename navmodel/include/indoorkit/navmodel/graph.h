@@ -97,11 +97,14 @@ struct RouteResult {
   size_t settled = 0;      ///< nodes taken from the queue (for benchmarks)
 };
 
-/// Shortest paths by length: A* (straight-line heuristic, admissible) to one node,
-/// Dijkstra to the nearest of several. Reuses its buffers: a Router per thread.
+/// Shortest paths by length: A* to one node, Dijkstra to the nearest of several. The A*
+/// heuristic is the larger of the straight-line distance and the ALT bound from
+/// `landmarks` landmarks (Goldberg & Harrelson: |d(L,t) - d(L,v)| for each landmark L,
+/// chosen farthest-first), both admissible and consistent, so routes are exact. Reuses its
+/// buffers: a Router per thread.
 class Router {
  public:
-  explicit Router(const NavGraph& g);
+  explicit Router(const NavGraph& g, int landmarks = 16);
   RouteResult Route(int from, int to, bool step_free = false);
   RouteResult RouteToNearest(int from, const std::vector<int>& targets, bool step_free = false);
   /// One Dijkstra from every target at once: distance and next hop towards the nearest
@@ -115,11 +118,15 @@ class Router {
 
  private:
   RouteResult Search(int from, const std::vector<int>& targets, bool step_free, bool astar);
+  std::vector<double> Dijkstra(int source) const;
   const NavGraph& g_;
   std::vector<double> dist_;
   std::vector<int> prev_edge_;
-  std::vector<uint32_t> stamp_;
+  std::vector<uint32_t> stamp_, settled_;
   std::vector<uint8_t> goal_;
+  std::vector<std::vector<double>> landmark_dist_;  // per landmark, distance to every node
+  std::vector<double> goal_landmark_;
+  std::vector<std::pair<double, int>> heap_;
   uint32_t now_ = 0;
 };
 
