@@ -188,5 +188,47 @@ TEST(Cli, PlanWritesFourFilesOrNothing) {
   EXPECT_EQ(Cli("plan " + (dir / "w/photo.jpg") + " --near 1,2 -o x").exit_code, 1) << "--near needs --osm";
 }
 
+TEST(Cli, RouteAndEvacuate) {
+  test::TempDir dir;
+  ASSERT_EQ(Cli("simulate --seed 8 --storeys 2 --no-photo -o " + (dir / "w")).exit_code, 0);
+  const std::string model = dir / "w/truth.indoor.json";
+  std::ifstream in(model);
+  nlohmann::json j = nlohmann::json::parse(in);
+  std::string ref, upper_ref;
+  for (const auto& s : j["building"]["storeys"][0]["spaces"])
+    if (s.value("ref", "") != "" && ref.empty()) ref = s["ref"];
+  for (const auto& s : j["building"]["storeys"][1]["spaces"])
+    if (s.value("ref", "") != "" && upper_ref.empty()) upper_ref = s["ref"];
+  ASSERT_FALSE(ref.empty());
+  auto r = Cli("route " + model + " --from " + ref + " --to exit");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("route " + ref + " -> exit"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("leave " + ref + " by the door"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("exit the building"), std::string::npos) << r.out;
+  r = Cli("route " + model + " --from " + upper_ref + " --to " + ref + " --format geojson -o " + (dir / "r.geojson"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream rj(dir / "r.geojson");
+  const nlohmann::json route = nlohmann::json::parse(rj);
+  ASSERT_GE(route["features"].size(), 2u) << "one LineString per level passed";
+  EXPECT_EQ(route["features"][0]["geometry"]["type"], "LineString");
+  EXPECT_GT(route["features"][0]["properties"]["length_m"].get<double>(), 3.0);
+  // Clear errors, exit code 2.
+  r = Cli("route " + model + " --from Z.999 --to exit");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("no space has this room number"), std::string::npos) << r.out;
+  for (auto& st : j["building"]["storeys"]) st["openings"] = nlohmann::json::array();
+  std::ofstream(dir / "nodoors.indoor.json") << j.dump();
+  r = Cli("route " + (dir / "nodoors.indoor.json") + " --from " + ref + " --to exit");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("no doors"), std::string::npos) << r.out;
+  // Evacuation: a row per walkable space, GeoJSON routes.
+  r = Cli("evacuate " + model + " -o " + (dir / "evac.geojson"));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("0 space(s) without a route to an exit"), std::string::npos) << r.out;
+  std::ifstream ej(dir / "evac.geojson");
+  const nlohmann::json evac = nlohmann::json::parse(ej);
+  EXPECT_GT(evac["features"].size(), 10u);
+}
+
 }  // namespace
 }  // namespace indoorkit
