@@ -207,8 +207,28 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     for (size_t r = 0; r < sp.rings.size(); ++r) {
       Ring ring;
       for (const auto& p : sp.rings[r]) ring.push_back(sim.Apply(cv::Point2d(p)));
+      ring = RemoveDuplicateVertices(ring, 1e-6);
+      // A pixel contour can pinch (pass one pixel twice): keep its largest simple loop.
+      if (RingSelfIntersects(ring)) {
+        auto loops = SplitSelfIntersections(ring);
+        std::sort(loops.begin(), loops.end(),
+                  [](const Ring& a, const Ring& b) { return std::abs(SignedArea(a)) > std::abs(SignedArea(b)); });
+        const double before = std::abs(SignedArea(ring));
+        if (loops.empty()) {
+          if (r > 0) continue;
+        } else {
+          ring = loops[0];
+        }
+        if (r > 0) {
+          rep->Add(Code::kPlanSpaceRepaired, Severity::kInfo, "spaces", out.id, "a self-touching hole was simplified");
+        } else {
+          rep->Add(Code::kPlanSpaceRepaired, Severity::kInfo, "spaces", out.id,
+                   "self-touching outline: its largest simple loop is kept (" + FormatFixed(std::abs(SignedArea(ring)), 2) +
+                       " of " + FormatFixed(before, 2) + " m2)");
+        }
+      }
       if (r == 0) out.polygon.outer = ring;
-      else out.polygon.holes.push_back(ring);
+      else if (ring.size() >= 3 && PointInRing(ring[0], out.polygon.outer)) out.polygon.holes.push_back(ring);
     }
     Orient(&out.polygon);
     s.spaces.push_back(std::move(out));

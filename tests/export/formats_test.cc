@@ -18,6 +18,7 @@
 #include "indoorkit/navmodel/io.h"
 #include "indoorkit/navmodel/osm.h"
 #include "indoorkit/navmodel/solid.h"
+#include "indoorkit/navmodel/validate.h"
 #include "indoorkit/plans/plan.h"
 #include "indoorkit/samples/generator.h"
 #include "indoorkit/samples/grid.h"
@@ -387,6 +388,9 @@ TEST_P(PlanOutput, ExportsAreValid) {
   Report plan_report;
   const PlanResult r = RunPlanPipeline(std::vector<uint8_t>(bytes.begin(), bytes.end()), "photo.jpg", &osm, {}, &plan_report);
   ASSERT_GT(r.building.SpaceCount(), 0u);
+  Report valid;
+  ValidateBuilding(r.building, {}, &valid);
+  EXPECT_EQ(valid.Count(Code::kRingSelfIntersection), 0u) << "the plan pipeline writes simple rings";
   test::TempDir dir;
   Report report;
   for (const auto& f : ExportFormats())

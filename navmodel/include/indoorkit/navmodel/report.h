@@ -82,6 +82,7 @@ enum class Code : int {
   kPlanOcrUnavailable = 1411,
   kPlanOcrRead = 1412,
   kPlanScaleBar = 1413,
+  kPlanSpaceRepaired = 1414,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
