@@ -207,7 +207,9 @@ std::function<int()> SetupEvacuate(CLI::App* app) {
   app->add_option("MODEL", a->model, "A model (.indoor.json or .geojson)")->required();
   app->add_option("-o,--output", a->out, "Write the routes as GeoJSON (WGS84) to this file");
   app->add_flag("--step-free", a->step_free, "Only step-free routes (no stairs, doors >= 0.8 m)");
-  app->footer("Prints, for every space, the nearest exit, the route's length and time.\n"
+  app->footer("Prints, for every space, the nearest exit, the route's length and time. For a model\n"
+              "made by `indoorkit plan`, also compares the routes with the escape routes drawn on the\n"
+              "plan and lists where they disagree.\n"
               "Example:\n  indoorkit evacuate model.indoor.json -o evacuation.geojson\n");
   return [a]() {
     Report report;
@@ -267,6 +269,36 @@ std::function<int()> SetupEvacuate(CLI::App* app) {
     if (unreachable)
       GetConsole().Warn(a->model + ": " + std::to_string(unreachable) + " space(s) cannot reach an exit" +
                         (a->step_free ? " step-free" : ""));
+    // A plan model carries the escape routes drawn on the plan: compare.
+    for (const auto& c : CompareEscapeRoutes(b, g, tree)) {
+      auto pct = [](double part, double all) { return all > 0 ? FormatFixed(100 * part / all, 0) + "%" : std::string("-"); };
+      std::cout << "plan escape routes, level " << c.storey << ": " << pct(c.drawn_on_routes_m, c.drawn_m) << " of "
+                << FormatFixed(c.drawn_m, 0) << " m drawn lie on computed routes; " << pct(c.computed_drawn_m, c.computed_m)
+                << " of " << FormatFixed(c.computed_m, 0) << " m of computed corridor routes are drawn; "
+                << pct(c.opposite_m, c.directed_m) << " of the arrows point against the computed flow\n";
+      size_t shown = 0;
+      for (const auto& d : c.disagreements) {
+        using W = EscapeRouteComparison::Place::What;
+        const char* what = d.what == W::kDrawnNotComputed   ? "drawn, but no computed route passes"
+                           : d.what == W::kComputedNotDrawn ? "computed routes pass, not drawn"
+                                                            : "the drawn arrow points against the computed flow";
+        std::string where = d.space;
+        for (const auto& st : b.storeys)
+          if (const Space* sp = st.FindSpace(d.space)) where = SpaceLabel(*sp);
+        if (shown++ < 12)
+          std::cout << "  disagree: " << what << ", " << FormatFixed(d.length_m, 1) << " m in "
+                    << (where.empty() ? "no space" : where) << " at (" << FormatFixed(d.at.x(), 1) << ", "
+                    << FormatFixed(d.at.y(), 1) << ")\n";
+        if (!a->out.empty() && b.georeference) {
+          const Vec2 w = b.georeference->Wgs84FromLocal(d.at);
+          features.push_back({{"type", "Feature"},
+                              {"properties", {{"kind", "disagreement"}, {"what", what}, {"level", c.storey},
+                                              {"space", d.space}, {"length_m", std::round(d.length_m * 10) / 10}}},
+                              {"geometry", {{"type", "Point"}, {"coordinates", {std::round(w.x() * 1e8) / 1e8, std::round(w.y() * 1e8) / 1e8}}}}});
+        }
+      }
+      if (shown > 12) std::cout << "  ... and " << (shown - 12) << " more\n";
+    }
     if (!a->out.empty()) {
       json fc = {{"type", "FeatureCollection"}, {"features", features}};
       WriteFileAtomic(a->out, fc.dump(-1) + "\n");

@@ -19,7 +19,7 @@ indoorkit_add_test(NAME export_tests LABELS unit
 # server on loopback, tests/routing/pg_harness.sh).
 indoorkit_add_test(NAME routing_tests LABELS unit
   SOURCES routing/routing_test.cc
-  DEPS indoorkit::navmodel indoorkit::export indoorkit::samples)
+  DEPS indoorkit::navmodel indoorkit::export indoorkit::samples indoorkit::plans)
 
 indoorkit_add_test(NAME samples_tests LABELS unit
   SOURCES samples/generator_test.cc

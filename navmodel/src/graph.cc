@@ -692,6 +692,113 @@ Router::Tree Router::NearestTree(const std::vector<int>& targets, bool step_free
   return t;
 }
 
+// ------------------------------------------------------------------ plan comparison
+
+std::vector<EscapeRouteComparison> CompareEscapeRoutes(const Building& b, const NavGraph& g, const Router::Tree& tree,
+                                                       double tol, double min_stretch) {
+  std::vector<EscapeRouteComparison> out;
+  // Every edge on some space's way out, with the direction it is walked.
+  struct Used {
+    Vec2 a, b;  // walked from a to b
+    bool corridor;
+  };
+  std::map<int, std::vector<Used>> used;  // by storey
+  std::vector<uint8_t> seen(g.edges.size(), 0);
+  for (size_t n = 0; n < g.nodes.size(); ++n) {
+    if (g.nodes[n].kind != NodeKind::kAnchor || !std::isfinite(tree.dist[n])) continue;
+    for (int v = static_cast<int>(n); tree.next_edge[v] >= 0;) {
+      const int e = tree.next_edge[v];
+      const int w = g.edges[e].a == v ? g.edges[e].b : g.edges[e].a;
+      if (!seen[e] && g.nodes[v].storey == g.nodes[w].storey) {
+        seen[e] = 1;
+        bool corridor = false;
+        for (const auto& st : b.storeys)
+          if (const Space* sp = st.FindSpace(g.edges[e].space)) corridor = sp->kind == SpaceKind::kCorridor;
+        used[g.nodes[v].storey].push_back({g.nodes[v].position.head<2>(), g.nodes[w].position.head<2>(), corridor});
+      }
+      v = w;
+    }
+  }
+  auto space_at = [&](const Storey& st, const Vec2& p) {
+    for (const auto& sp : st.spaces)
+      if (PointInPolygon(p, sp.polygon)) return sp.id;
+    return std::string();
+  };
+  for (const auto& st : b.storeys) {
+    if (st.escape_routes.empty()) continue;
+    EscapeRouteComparison c;
+    c.storey = st.index;
+    const auto& u = used[st.index];
+    using What = EscapeRouteComparison::Place::What;
+    // Stretches of consecutive samples with the same verdict.
+    auto stretches = [&](const std::vector<std::pair<Vec2, bool>>& samples, double step, What what) {
+      size_t i = 0;
+      while (i < samples.size()) {
+        if (samples[i].second) {
+          ++i;
+          continue;
+        }
+        size_t j = i;
+        while (j < samples.size() && !samples[j].second) ++j;
+        const double len = (j - i) * step;
+        if (len >= min_stretch) {
+          const Vec2 mid = samples[(i + j) / 2].first;
+          c.disagreements.push_back({what, mid, space_at(st, mid), len});
+        }
+        i = j;
+      }
+    };
+    const double step = 0.5;
+    for (const auto& r : st.escape_routes) {
+      std::vector<std::pair<Vec2, bool>> on, along;
+      for (size_t k = 0; k + 1 < r.line.size(); ++k) {
+        const Vec2 a = r.line[k], d = r.line[k + 1] - a;
+        const double len = d.norm();
+        if (len < 1e-9) continue;
+        for (double t = step / 2; t < len; t += step) {
+          const Vec2 p = a + d * (t / len);
+          double best = 1e300;
+          const Used* near = nullptr;
+          for (const auto& e : u) {
+            const double dist = DistancePointSegment(p, e.a, e.b);
+            if (dist < best) best = dist, near = &e;
+          }
+          const bool hit = best <= tol;
+          c.drawn_m += step;
+          if (hit) c.drawn_on_routes_m += step;
+          on.push_back({p, hit});
+          if (r.directed && hit && (near->b - near->a).norm() > 1e-6) {
+            c.directed_m += step;
+            const bool against = (near->b - near->a).dot(d) < 0;
+            if (against) c.opposite_m += step;
+            along.push_back({p, !against});
+          }
+        }
+      }
+      stretches(on, step, What::kDrawnNotComputed);
+      stretches(along, step, What::kOppositeDirection);
+    }
+    for (const auto& e : u) {
+      if (!e.corridor) continue;
+      std::vector<std::pair<Vec2, bool>> drawn;
+      const Vec2 d = e.b - e.a;
+      const double len = d.norm();
+      for (double t = step / 2; t < len; t += step) {
+        const Vec2 p = e.a + d * (t / len);
+        bool hit = false;
+        for (const auto& r : st.escape_routes)
+          for (size_t k = 0; k + 1 < r.line.size() && !hit; ++k) hit = DistancePointSegment(p, r.line[k], r.line[k + 1]) <= tol;
+        c.computed_m += step;
+        if (hit) c.computed_drawn_m += step;
+        drawn.push_back({p, hit});
+      }
+      stretches(drawn, step, What::kComputedNotDrawn);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 // ------------------------------------------------------------------ instructions
 
 namespace {

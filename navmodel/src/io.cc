@@ -205,6 +205,13 @@ json StoreyJson(const Storey& s) {
                       {"to_storey", st.to_storey},
                       {"provenance", ProvenanceJson(st.provenance)}});
   j["stairs"] = stairs;
+  if (!s.escape_routes.empty()) {  // optional: only plans carry them
+    json routes = json::array();
+    for (const auto& r : s.escape_routes)
+      routes.push_back({{"line", RingJson(r.line, "escape route")}, {"directed", r.directed},
+                        {"provenance", ProvenanceJson(r.provenance)}});
+    j["escape_routes"] = routes;
+  }
   return j;
 }
 
@@ -366,7 +373,7 @@ class Reader {
 Storey Reader::StoreyOf(const json& v, const std::string& w) const {
   Object(v, w);
   KnownFields(v, w, {"index", "name", "elevation_m", "height_m", "attributes", "viewpoint",
-                     "spaces", "walls", "openings", "stairs"});
+                     "spaces", "walls", "openings", "stairs", "escape_routes"});
   Storey s;
   s.index = Int(Field(v, w, "index"), w + "/index");
   s.name = StringFieldOr(v, w, "name");
@@ -450,6 +457,14 @@ Storey Reader::StoreyOf(const json& v, const std::string& w) const {
     st.to_storey = Int(Field(e, ew, "to_storey"), ew + "/to_storey");
     st.provenance = ProvenanceOf(e, ew);
     s.stairs.push_back(std::move(st));
+  });
+  each("escape_routes", [&](const json& e, const std::string& ew) {
+    KnownFields(e, ew, {"line", "directed", "provenance"});
+    EscapeRoute r;
+    r.line = RingOf(Field(e, ew, "line"), ew + "/line");
+    if (e.contains("directed")) r.directed = e.at("directed").is_boolean() && e.at("directed").get<bool>();
+    r.provenance = ProvenanceOf(e, ew);
+    s.escape_routes.push_back(std::move(r));
   });
   return s;
 }

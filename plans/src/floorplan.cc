@@ -556,3 +556,72 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
 }
 
 }  // namespace indoorkit::plans
+
+namespace indoorkit::plans {
+
+// Escape routes: the green strokes inside the building. Signs (filled squares) and the cores
+// of arrowheads are wider than a route line and are opened away; what remains is thinned
+// to a one-pixel skeleton and traced into polylines.
+std::vector<EscapeRoutePx> ExtractEscapeRoutes(const Enhanced& e, const FloorPlanPx& fp, double px_per_m) {
+  std::vector<EscapeRoutePx> out;
+  if (e.balanced.empty() || fp.inside.empty() || px_per_m <= 0) return out;
+  cv::Mat3b hsv;
+  cv::cvtColor(e.balanced, hsv, cv::COLOR_BGR2HSV);
+  cv::Mat1b green;
+  cv::inRange(hsv, cv::Scalar(35, 90, 60), cv::Scalar(90, 255, 255), green);
+  green &= e.colour;
+  cv::Mat1b inside;
+  cv::dilate(fp.inside, inside, cv::Mat(), cv::Point(-1, -1), 2);
+  green &= inside;
+  // Wider than 0.45 m: a sign or an arrowhead's core, not a route line.
+  const int wide = std::max(3, static_cast<int>(0.45 * px_per_m)) | 1;
+  cv::Mat1b blobs;
+  cv::morphologyEx(green, blobs, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(wide, wide)));
+  cv::dilate(blobs, blobs, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+  green &= ~blobs;
+  cv::morphologyEx(green, green, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+  cv::Mat1b skel;
+  cv::ximgproc::thinning(green, skel, cv::ximgproc::THINNING_ZHANGSUEN);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(skel, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::sort(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
+    return std::make_pair(a[0].y, a[0].x) < std::make_pair(b[0].y, b[0].x);
+  });
+  for (const auto& c : contours) {
+    // The contour of a one-pixel line runs along it and back: keep the first half, from
+    // one end to the point farthest along the contour from it.
+    if (c.size() < 2 || cv::arcLength(c, false) / 2 < 1.0 * px_per_m) continue;
+    std::vector<cv::Point> half(c.begin(), c.begin() + static_cast<long>(c.size() / 2 + 1));
+    std::vector<cv::Point> simple;
+    cv::approxPolyDP(half, simple, std::max(1.5, 0.1 * px_per_m), false);
+    EscapeRoutePx r;
+    for (const auto& p : simple) r.line.emplace_back(p.x, p.y);
+    if (r.line.size() >= 2) out.push_back(std::move(r));
+  }
+  // Arrowheads give the direction: a wide blob at the end of a line points from the line
+  // to its own centre. Each becomes a short directed segment; blobs away from every line
+  // are signs.
+  std::vector<cv::Point> skel_px;
+  cv::findNonZero(skel, skel_px);
+  cv::Mat1i labels;
+  cv::Mat stats, centroids;
+  const int n = cv::connectedComponentsWithStats(blobs, labels, stats, centroids, 8);
+  const double reach = 0.6 * px_per_m, min_area = 0.04 * px_per_m * px_per_m, max_area = 1.0 * px_per_m * px_per_m;
+  for (int i = 1; i < n; ++i) {
+    const double area = stats.at<int>(i, cv::CC_STAT_AREA);
+    if (area < min_area || area > max_area) continue;
+    const cv::Point2d c(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+    double best = reach;
+    cv::Point2d q;
+    bool found = false;
+    for (const auto& p : skel_px) {
+      const double d = std::hypot(p.x - c.x, p.y - c.y);
+      if (d < best) best = d, q = cv::Point2d(p.x, p.y), found = true;
+    }
+    if (!found || best < 0.05 * px_per_m) continue;
+    out.push_back({{q, c}, true});
+  }
+  return out;
+}
+
+}  // namespace indoorkit::plans

@@ -233,6 +233,14 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     Orient(&out.polygon);
     s.spaces.push_back(std::move(out));
   }
+  const auto routes_px = plans::ExtractEscapeRoutes(en, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate);
+  for (const auto& route : routes_px) {
+    EscapeRoute er;
+    for (const auto& p : route.line) er.line.push_back(sim.Apply(p));
+    er.directed = route.directed;
+    er.provenance = {Source::kPlan, {name}, 0.6};
+    s.escape_routes.push_back(std::move(er));
+  }
   int door_no = 0;
   for (const auto& d : fp.doors) {
     Opening o;
@@ -294,6 +302,13 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
         q.emplace_back(int(std::lround(r.x())), int(std::lround(-r.y())));
       }
       cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, true, cv::Scalar(255, 200, 0), 4, cv::LINE_AA);
+    }
+    for (const auto& route : routes_px) {
+      std::vector<cv::Point> q;
+      for (const auto& p : route.line) q.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
+      cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, false, cv::Scalar(0, 160, 0), 3, cv::LINE_AA);
+      if (route.directed && q.size() >= 2)
+        cv::arrowedLine(ov, q[q.size() - 2], q.back(), cv::Scalar(0, 100, 0), 3, cv::LINE_AA, 0, 0.5);
     }
     for (const auto& d : fp.doors)
       cv::circle(ov, d.centre, int(d.width_px / 2), d.exit ? cv::Scalar(0, 200, 0) : cv::Scalar(255, 0, 0), 3, cv::LINE_AA);

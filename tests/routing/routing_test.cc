@@ -433,3 +433,48 @@ TEST(RoutingTools, GraphExportsCarryTheGraph) {
 
 }  // namespace
 }  // namespace indoorkit
+
+#include "indoorkit/plans/plan.h"
+
+namespace indoorkit {
+namespace {
+
+// `indoorkit plan` keeps the escape routes drawn on the plan; evacuation routes computed on
+// its model agree with most of them, and turning the drawn arrows round is detected.
+TEST(PlanEscapeRoutes, ComputedEvacuationAgreesWithTheDrawnRoutes) {
+  const std::string world = test::SourcePath("samples/worlds/din-E-12mp");
+  const std::string bytes = ReadFileToString(world + "/photo.jpg");
+  const OsmData osm = ReadOsm(world + "/neighbourhood.osm");
+  const PlanResult plan = RunPlanPipeline(std::vector<uint8_t>(bytes.begin(), bytes.end()), "photo.jpg", &osm, {});
+  Building b = plan.building;
+  ASSERT_EQ(b.storeys.size(), 1u);
+  size_t directed = 0;
+  for (const auto& r : b.storeys[0].escape_routes) directed += r.directed ? 1 : 0;
+  EXPECT_GE(b.storeys[0].escape_routes.size(), 20u);
+  EXPECT_GE(directed, 10u) << "arrowheads give directions";
+  // The native file keeps them.
+  const Building back = BuildingFromJson(BuildingToJson(b));
+  ASSERT_EQ(back.storeys[0].escape_routes.size(), b.storeys[0].escape_routes.size());
+  EXPECT_EQ(back.storeys[0].escape_routes[0].line.size(), b.storeys[0].escape_routes[0].line.size());
+
+  const NavGraph g = BuildNavGraph(b);
+  Router router(g);
+  const auto tree = router.NearestTree(g.Exits());
+  auto cmp = CompareEscapeRoutes(b, g, tree);
+  ASSERT_EQ(cmp.size(), 1u);
+  const auto& c = cmp[0];
+  EXPECT_GT(c.drawn_on_routes_m / c.drawn_m, 0.6) << c.drawn_on_routes_m << " of " << c.drawn_m;
+  EXPECT_GT(c.computed_drawn_m / c.computed_m, 0.6) << c.computed_drawn_m << " of " << c.computed_m;
+  ASSERT_GT(c.directed_m, 5.0);
+  const double against = c.opposite_m / c.directed_m;
+  EXPECT_LT(against, 0.4);
+  // The plan drawn the wrong way round: the comparison says so.
+  for (auto& r : b.storeys[0].escape_routes)
+    if (r.directed) std::reverse(r.line.begin(), r.line.end());
+  const auto flipped = CompareEscapeRoutes(b, g, tree)[0];
+  EXPECT_GT(flipped.opposite_m / flipped.directed_m, 1 - against - 1e-9);
+  EXPECT_GT(flipped.opposite_m / flipped.directed_m, 0.6);
+}
+
+}  // namespace
+}  // namespace indoorkit

@@ -130,6 +130,26 @@ class Router {
   uint32_t now_ = 0;
 };
 
+/// Computed evacuation routes against the escape routes drawn on a plan (Storey::
+/// escape_routes), per storey: how much of the drawn lines lies on computed routes, how
+/// much of the computed corridor routes is drawn, where a drawn arrow points against the
+/// computed direction, and each stretch of disagreement longer than `min_stretch_m`.
+struct EscapeRouteComparison {
+  int storey = 0;
+  double drawn_m = 0, drawn_on_routes_m = 0;        ///< drawn length, and the part within tol of a computed route
+  double computed_m = 0, computed_drawn_m = 0;      ///< computed corridor route length, and the part drawn
+  double directed_m = 0, opposite_m = 0;            ///< drawn with an arrow, and the part pointing against the flow
+  struct Place {
+    enum class What { kDrawnNotComputed, kComputedNotDrawn, kOppositeDirection } what;
+    Vec2 at{0, 0};      ///< middle of the stretch, local frame
+    std::string space;  ///< the space it lies in, empty if none
+    double length_m = 0;
+  };
+  std::vector<Place> disagreements;
+};
+std::vector<EscapeRouteComparison> CompareEscapeRoutes(const Building& b, const NavGraph& g, const Router::Tree& tree,
+                                                       double tol_m = 1.5, double min_stretch_m = 3.0);
+
 /// Turn-by-turn instructions for a route a person can follow.
 std::vector<std::string> DescribeRoute(const Building& b, const NavGraph& g, const RouteResult& r);
 

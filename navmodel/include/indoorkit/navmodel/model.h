@@ -90,6 +90,14 @@ struct Viewpoint {
   double facing_deg = 0;  ///< compass bearing, clockwise from north (local +y)
 };
 
+/// An escape route as drawn on an evacuation plan (a polyline in the local frame, in the
+/// direction drawn where known). Evidence for comparing computed evacuation routes.
+struct EscapeRoute {
+  std::vector<Vec2> line;
+  bool directed = false;  ///< true: the line runs the way the plan's arrow points
+  Provenance provenance;
+};
+
 struct Storey {
   int index = 0;  ///< 0 = ground, negative below
   std::string name;
@@ -100,6 +108,7 @@ struct Storey {
   std::vector<Opening> openings;
   std::vector<Stair> stairs;
   std::optional<Viewpoint> viewpoint;
+  std::vector<EscapeRoute> escape_routes;  ///< as drawn on a plan; empty for most models
   Attributes attributes;
 
   const Space* FindSpace(const std::string& id) const;
