@@ -130,10 +130,17 @@ json RouteGeoJson(const Building& b, const NavGraph& g, const RouteResult& r, co
   return features;
 }
 
-void CheckUsable(const Building& b, const NavGraph& g, const std::string& path) {
+// Reads the model, builds its walkable network (printing the findings) and refuses models
+// it cannot route on.
+void LoadGraph(const std::string& path, Building* b, NavGraph* g) {
+  Report report;
+  *b = ReadModel(path, &report);
+  *g = BuildNavGraph(*b, {}, &report);
+  GetConsole().Findings(report, path);
+  const Building& bb = *b;
   size_t doors = 0;
-  for (const auto& n : g.nodes) doors += n.kind == NodeKind::kDoor ? 1 : 0;
-  if (b.SpaceCount() == 0) throw InputError(path + ": the model has no spaces");
+  for (const auto& n : g->nodes) doors += n.kind == NodeKind::kDoor ? 1 : 0;
+  if (bb.SpaceCount() == 0) throw InputError(path + ": the model has no spaces");
   if (doors == 0) throw InputError(path + ": the model has no doors, so there is no walkable network");
 }
 
@@ -156,11 +163,9 @@ std::function<int()> SetupRoute(CLI::App* app) {
       "Examples:\n  indoorkit route model.indoor.json --from 2.041 --to exit\n"
       "  indoorkit route model.indoor.json --from 0.12 --to 1.07 --step-free --format geojson -o r.geojson\n");
   return [a]() {
-    Report report;
-    const Building b = ReadModel(a->model, &report);
-    const NavGraph g = BuildNavGraph(b, {}, &report);
-    GetConsole().Findings(report, a->model);
-    CheckUsable(b, g, a->model);
+    Building b;
+    NavGraph g;
+    LoadGraph(a->model, &b, &g);
     const Place from = Resolve(b, g, a->from, "--from");
     const Place to = Resolve(b, g, a->to, "--to");
     if (from.nodes.size() != 1)
@@ -212,11 +217,9 @@ std::function<int()> SetupEvacuate(CLI::App* app) {
               "plan and lists where they disagree.\n"
               "Example:\n  indoorkit evacuate model.indoor.json -o evacuation.geojson\n");
   return [a]() {
-    Report report;
-    const Building b = ReadModel(a->model, &report);
-    const NavGraph g = BuildNavGraph(b, {}, &report);
-    GetConsole().Findings(report, a->model);
-    CheckUsable(b, g, a->model);
+    Building b;
+    NavGraph g;
+    LoadGraph(a->model, &b, &g);
     const std::vector<int> exits = g.Exits();
     if (exits.empty()) throw InputError(a->model + ": the model has no exit (no opening of kind exit or to the outside)");
     Router router(g);

@@ -81,17 +81,8 @@ void WriteCityJson(const Building& b, const std::string& path, Report* report) {
   const BuildingShape shape = BuildShapes(b, frame, report);
 
   // Translate: the lower corner, so the integer vertices stay small.
-  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
-  auto take = [&](const Shell& s) {
-    for (const auto& f : s)
-      for (const auto& p : f.outer) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-      }
-  };
-  take(shape.exterior);
-  for (const auto& s : shape.spaces) take(s.faces);
-  if (lo.x() > hi.x()) lo = hi = Vec3::Zero();
+  Vec3 lo, hi;
+  ShapeBounds(shape, &lo, &hi);
   const Vec3 translate(frame.Round(lo.x()), frame.Round(lo.y()), frame.Round(lo.z()));
   const double scale = std::pow(10.0, -frame.decimals());
   Vertices v(translate, scale);

@@ -59,17 +59,8 @@ void WriteSrs(XmlWriter& w, const Frame& frame) {
 }
 
 void WriteEnvelope(XmlWriter& w, const BuildingShape& shape, const Frame& frame) {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
-  auto take = [&](const Shell& s) {
-    for (const auto& f : s)
-      for (const auto& p : f.outer) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
-      }
-  };
-  take(shape.exterior);
-  for (const auto& s : shape.spaces) take(s.faces);
-  if (lo.x() > hi.x()) lo = hi = Vec3::Zero();
+  Vec3 lo, hi;
+  ShapeBounds(shape, &lo, &hi);
   w.Start("gml:boundedBy");
   w.Start("gml:Envelope");
   WriteSrs(w, frame);

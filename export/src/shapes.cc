@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <cctype>
 
@@ -267,6 +268,21 @@ BuildingShape BuildShapes(const Building& b, const Frame& frame, Report* report)
     }
   }
   return out;
+}
+
+void ShapeBounds(const BuildingShape& shape, Vec3* lo, Vec3* hi) {
+  *lo = Vec3::Constant(std::numeric_limits<double>::max());
+  *hi = -*lo;
+  auto take = [&](const Shell& s) {
+    for (const auto& f : s)
+      for (const auto& p : f.outer) {
+        *lo = lo->cwiseMin(p);
+        *hi = hi->cwiseMax(p);
+      }
+  };
+  take(shape.exterior);
+  for (const auto& s : shape.spaces) take(s.faces);
+  if (lo->x() > hi->x()) *lo = *hi = Vec3::Zero();
 }
 
 std::string IdMaker::Make(const std::string& wanted) {

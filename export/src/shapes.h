@@ -70,6 +70,9 @@ struct BuildingShape {
 /// EXPORT_OPENING_SKIPPED).
 BuildingShape BuildShapes(const Building& b, const Frame& frame, Report* report);
 
+/// The bounding box of every written vertex (zero when there is none).
+void ShapeBounds(const BuildingShape& shape, Vec3* lo, Vec3* hi);
+
 /// Throws InputError naming the element if any coordinate or height of the model is NaN or
 /// infinite: such a model is refused, never written.
 void CheckFinite(const Building& b);
