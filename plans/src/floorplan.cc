@@ -580,8 +580,30 @@ std::vector<EscapeRoutePx> ExtractEscapeRoutes(const Enhanced& e, const FloorPla
   cv::dilate(blobs, blobs, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
   green &= ~blobs;
   cv::morphologyEx(green, green, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
-  cv::Mat1b skel;
-  cv::ximgproc::thinning(green, skel, cv::ximgproc::THINNING_ZHANGSUEN);
+  // Thin only where there is green, at half resolution when lines are wide enough (Zhang-
+  // Suen on a full 12 MP sheet costs a few hundred milliseconds).
+  cv::Mat1b skel = cv::Mat1b::zeros(green.size());
+  const cv::Rect roi = cv::boundingRect(green);
+  if (roi.area() > 0) {
+    const int f = px_per_m > 30 ? 2 : 1;
+    cv::Mat1b part, thin;
+    cv::resize(green(roi), part, cv::Size(), 1.0 / f, 1.0 / f, cv::INTER_AREA);
+    cv::threshold(part, part, 100, 255, cv::THRESH_BINARY);
+    cv::ximgproc::thinning(part, thin, cv::ximgproc::THINNING_ZHANGSUEN);
+    std::vector<cv::Point> on;
+    cv::findNonZero(thin, on);
+    for (const auto& p : on) {
+      const cv::Point q(roi.x + p.x * f, roi.y + p.y * f);
+      if (q.x < skel.cols && q.y < skel.rows) skel(q) = 255;
+    }
+    if (f > 1) {
+      // Rejoin the pixels spread apart by the upscaling, then thin again (cheap: sparse).
+      cv::dilate(skel(roi), skel(roi), cv::getStructuringElement(cv::MORPH_RECT, cv::Size(f + 1, f + 1)));
+      cv::Mat1b rethin;
+      cv::ximgproc::thinning(skel(roi), rethin, cv::ximgproc::THINNING_ZHANGSUEN);
+      rethin.copyTo(skel(roi));
+    }
+  }
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(skel, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   std::sort(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
