@@ -15,4 +15,8 @@ $ik eval "$out/model.indoor.json" --truth "$sample/truth.indoor.json" --predicte
 echo "== the truth, exported to GeoJSON, validated"
 $ik validate "$sample/truth.indoor.json" | tail -n 1
 $ik export "$sample/truth.indoor.json" --format geojson -o "$out/truth.geojson"
-echo "outputs in $out/: model.indoor.json, model.geojson, overlay.png, report.json, eval.json, truth.geojson"
+echo "== the model in the standard formats (docs/exports.md)"
+$ik -q export "$out/model.indoor.json" -f citygml2 -f citygml3 -f cityjson -f indoorgml -f osm -f gltf -f graphml -o "$out/exports"
+echo "== evacuation routes on the model, compared with the escape routes drawn on the plan (docs/routing.md)"
+$ik -q evacuate "$out/model.indoor.json" -o "$out/evacuation.geojson" | grep -E "^longest|^plan escape|disagree" | head -n 6
+echo "outputs in $out/: model.indoor.json, model.geojson, overlay.png, report.json, eval.json, truth.geojson, exports/, evacuation.geojson"
