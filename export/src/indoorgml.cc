@@ -127,20 +127,27 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
         c.function = OpeningKindName(o.kind);
         c.opening = &o;
         const Wall* wall = o.wall.empty() ? nullptr : s.storey->FindWall(o.wall);
-        const double depth = std::max(0.05, wall ? wall->thickness_m : 0.2);
         const Face& f = of.face;  // in the host wall face: outer[0..1] along the wall at the sill
         const Vec2 a = f.outer[0].head<2>(), e = f.outer[1].head<2>();
         const Vec2 d = (e - a).normalized(), n(d.y(), -d.x());  // n: out of the host space
-        const Vec2 c0 = frame.MapXY(o.centre);
-        const double hw = (e - a).norm() / 2;
-        const Vec2 mid = (a + e) / 2;
-        // The door's centre along the wall from its face, across the wall from the model.
-        const double off = (c0 - mid).dot(n);
-        const Vec2 centre = mid + n * off;
+        // The box runs from this face to the face of the door in the other space (so it
+        // touches both cells and enters neither); an exit gets the wall's thickness.
+        double depth = std::max(0.05, wall ? wall->thickness_m : 0.2);
+        for (const auto& other : shape.spaces)
+          for (const auto& of2 : other.openings)
+            if (of2.opening == &o && &other != &s) {
+              // The nearer end of the other face (it need not be parallel).
+              const double t = std::min((of2.face.outer[0].head<2>() - a).dot(n), (of2.face.outer[1].head<2>() - a).dot(n));
+              if (t > 0.01 && t < 1.5) depth = t;
+            }
+        // 1 mm clear of both faces: the cells must not overlap where the written (rounded)
+        // coordinates put the faces a fraction of a millimetre off their exact planes.
+        const double gap = 0.001;
+        depth = std::max(0.01, depth - 2 * gap);
+        const Vec2 a0 = a + n * gap, e0 = e + n * gap;
+        const Vec2 centre = (a0 + e0) / 2 + n * (depth / 2);
         Polygon box;
-        const Vec2 along = d * hw, across = n * (depth / 2);
-        for (const Vec2& q : {Vec2(centre - along - across), Vec2(centre + along - across),
-                              Vec2(centre + along + across), Vec2(centre - along + across)})
+        for (const Vec2& q : {a0, e0, Vec2(e0 + n * depth), Vec2(a0 + n * depth)})
           box.outer.push_back(Vec2(frame.Round(q.x()), frame.Round(q.y())));
         c.solid = ExtrudePolygon(box, f.outer[0].z(), f.outer[2].z());
         c.point = Vec3(frame.Round(centre.x()), frame.Round(centre.y()), cells[space_cell.at({s.storey, s.space->id})].point.z());
