@@ -505,6 +505,23 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       }
       fp.doors.push_back(d);
     }
+    // One gap found twice (a bridge split it, or both its wall lines held a gap): doors
+    // joining the same two spaces less than 1 m apart are one door, the wider one.
+    std::vector<FloorPlanPx::DoorPx> kept;
+    std::stable_sort(fp.doors.begin(), fp.doors.end(),
+                     [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) { return x.width_px > y.width_px; });
+    for (const auto& d : fp.doors) {
+      bool dup = false;
+      for (const auto& k : kept) {
+        const bool same = (k.space_a == d.space_a && k.space_b == d.space_b) || (k.space_a == d.space_b && k.space_b == d.space_a);
+        if (same && k.exit == d.exit && cv::norm(k.centre - d.centre) < 1.0 * s) dup = true;
+      }
+      if (!dup) kept.push_back(d);
+    }
+    std::sort(kept.begin(), kept.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
+      return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
+    });
+    fp.doors = std::move(kept);
   }
 
   // You are here: a red blob that is not a square sign.
