@@ -58,8 +58,7 @@ class CityGmlWriter {
     WriteEnvelope(w_, shape_, frame_);
     w_.Start("core:cityObjectMember");
     WriteBuilding();
-    w_.End();
-    w_.End();
+    w_.End(2);
   }
 
  private:
@@ -92,8 +91,7 @@ class CityGmlWriter {
       w_.Start(type3);
       w_.Element("gen:name", name);
       w_.Element("gen:value", value);
-      w_.End();
-      w_.End();
+      w_.End(2);
     }
   }
   void GenString(const std::string& name, const std::string& value) {
@@ -118,8 +116,7 @@ class CityGmlWriter {
       WritePolygon(w_, *face, pid, frame_);
       w_.End();
     }
-    w_.End();
-    w_.End();
+    w_.End(2);
   }
 
   void SolidByReference(const char* prop, const std::vector<std::string>& poly_ids, const std::string& id) {
@@ -135,10 +132,7 @@ class CityGmlWriter {
       w_.Attr("xlink:href", "#" + pid);
       w_.End();
     }
-    w_.End();
-    w_.End();
-    w_.End();
-    w_.End();
+    w_.End(4);
   }
 
   static const char* SurfaceElement(SurfaceKind k, Version v) {
@@ -190,8 +184,7 @@ class CityGmlWriter {
       if (space)
         for (const auto& o : space->openings)
           if (o.host == static_cast<int>(i)) Opening(o, lod);
-      w_.End();
-      w_.End();
+      w_.End(2);
     }
   }
 
@@ -220,8 +213,7 @@ class CityGmlWriter {
     if (!o.space_b.empty()) GenString("space_b", o.space_b);
     const std::string ms = std::string(v2() ? "bldg:" : "core:") + lod + "MultiSurface";
     MultiSurface(ms.c_str(), {{&of.face, id + "_p"}}, id + "_ms");
-    w_.End();
-    w_.End();
+    w_.End(2);
   }
 
   void StoreyAttributes() {
@@ -298,8 +290,7 @@ class CityGmlWriter {
             w_.Attr("xlink:href", "#" + n_.rooms.at(s.space));
             w_.End();
           }
-        w_.End();
-        w_.End();
+        w_.End(2);
       }
     }
     w_.End();

@@ -44,9 +44,7 @@ void WritePolygon(XmlWriter& w, const Face& face, const std::string& id, const F
     w.Start("gml:posList");
     w.Attr("srsDimension", "3");
     w.Text(PosList(r, frame));
-    w.End();
-    w.End();
-    w.End();
+    w.End(3);
   };
   ring("gml:exterior", face.outer);
   for (const auto& h : face.holes) ring("gml:interior", h);
@@ -66,8 +64,7 @@ void WriteEnvelope(XmlWriter& w, const BuildingShape& shape, const Frame& frame)
   WriteSrs(w, frame);
   w.Element("gml:lowerCorner", Pos(lo, frame));
   w.Element("gml:upperCorner", Pos(hi, frame));
-  w.End();
-  w.End();
+  w.End(2);
 }
 
 void ReportReplaced(const XmlWriter& w, const std::string& format, Report* report) {

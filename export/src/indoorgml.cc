@@ -229,11 +229,7 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
       WritePolygon(w, c.solid[i], ids.Make(c.id + "_f" + std::to_string(i)), frame);
       w.End();
     }
-    w.End();
-    w.End();
-    w.End();
-    w.End();
-    w.End();
+    w.End(5);
     w.Start("core:duality");
     w.Attr("xlink:href", "#" + c.state);
     w.End();
@@ -242,8 +238,7 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
       w.Element("core:informationSystem", "urn:indoorkit:model");
       w.Start("core:externalObject");
       w.Element("core:name", c.space->space->id);
-      w.End();
-      w.End();
+      w.End(2);
     }
     for (const auto& bd : c.boundaries) {
       w.Start("core:partialboundedBy");
@@ -255,8 +250,7 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
       w.Element("navi:function", c.function);
       w.Element("navi:usage", c.function);
     }
-    w.End();
-    w.End();
+    w.End(2);
   }
   for (const auto& bd : boundaries) {
     w.Start("core:cellSpaceBoundaryMember");
@@ -270,13 +264,9 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
     w.Start("core:cellSpaceBoundaryGeometry");
     w.Start("core:geometry3D");
     WritePolygon(w, bd.face, ids.Make(bd.id + "_p"), frame);
-    w.End();
-    w.End();
-    w.End();
-    w.End();
+    w.End(4);
   }
-  w.End();
-  w.End();
+  w.End(2);
 
   w.Start("core:multiLayeredGraph");
   w.Start("core:MultiLayeredGraph");
@@ -308,10 +298,7 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
     w.Attr("gml:id", ids.Make(c.state + "_pt"));
     WriteSrs(w, frame);
     w.Element("gml:pos", Pos(c.point, frame));
-    w.End();
-    w.End();
-    w.End();
-    w.End();
+    w.End(4);
   }
   w.End();
   if (!transitions.empty()) {
@@ -336,20 +323,11 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
       WriteSrs(w, frame);
       w.Start("gml:posList");
       w.Text(Pos(cells[t.a].point, frame) + " " + Pos(cells[t.b].point, frame));
-      w.End();
-      w.End();
-      w.End();
-      w.End();
-      w.End();
+      w.End(5);
     }
     w.End();
   }
-  w.End();
-  w.End();
-  w.End();
-  w.End();
-  w.End();
-  w.End();
+  w.End(6);
   w.Commit();
   ReportReplaced(w, "indoorgml", report);
 }

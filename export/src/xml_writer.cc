@@ -33,7 +33,9 @@ void XmlWriter::Check(int rc, const char* what) {
 }
 
 void XmlWriter::Start(const char* name) { Check(xmlTextWriterStartElement(w_, BAD_CAST name), name); }
-void XmlWriter::End() { Check(xmlTextWriterEndElement(w_), "end element"); }
+void XmlWriter::End(int levels) {
+  for (int i = 0; i < levels; ++i) Check(xmlTextWriterEndElement(w_), "end element");
+}
 void XmlWriter::Attr(const char* name, const std::string& value) {
   Check(xmlTextWriterWriteAttribute(w_, BAD_CAST name, BAD_CAST XmlSafe(value, &replaced_).c_str()), name);
 }

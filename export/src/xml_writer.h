@@ -21,7 +21,8 @@ class XmlWriter {
   XmlWriter& operator=(const XmlWriter&) = delete;
 
   void Start(const char* name);
-  void End();
+  /// Closes the innermost `levels` elements.
+  void End(int levels = 1);
   void Attr(const char* name, const std::string& value);
   void Text(const std::string& text);
   /// <name>text</name>

@@ -311,6 +311,31 @@ std::vector<std::pair<int, int>> Pairs(const NavGraph& g, int n, uint32_t seed) 
   return out;
 }
 
+// The other tool's shortest lengths, one line per pair (`none` where it found no path),
+// against ours within 1 mm; returns how many pairs had a path.
+size_t CompareWithTool(const NavGraph& g, const std::vector<std::pair<int, int>>& pairs, const std::string& out,
+                       const std::string& none) {
+  std::istringstream lines(out);
+  Router router(g);
+  size_t compared = 0;
+  for (auto [a, c] : pairs) {
+    std::string v;
+    if (!std::getline(lines, v)) {
+      ADD_FAILURE() << "the tool answered fewer pairs than asked:\n" << out;
+      break;
+    }
+    const RouteResult ours = router.Route(a, c);
+    if (v == none) {
+      EXPECT_FALSE(ours.found);
+      continue;
+    }
+    EXPECT_TRUE(ours.found);
+    EXPECT_NEAR(ours.length_m, std::stod(v), 1e-3) << g.nodes[a].id << " -> " << g.nodes[c].id;
+    ++compared;
+  }
+  return compared;
+}
+
 TEST(RoutingTools, NetworkxAgreesWithinAMillimetre) {
   if (test::Run("/usr/bin/python3 -c 'import networkx'").exit_code != 0)
     GTEST_SKIP() << "python3-networkx is not installed; scripts/setup-deps.sh installs it";
@@ -337,22 +362,7 @@ TEST(RoutingTools, NetworkxAgreesWithinAMillimetre) {
                                    "        print('none')\n";
   const auto r = test::Run("/usr/bin/python3 " + (dir / "nx.py") + " " + (dir / "g.graphml") + " " + (dir / "pairs.txt"));
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  std::istringstream lines(r.out);
-  Router router(g);
-  size_t compared = 0;
-  for (auto [a, c] : pairs) {
-    std::string v;
-    ASSERT_TRUE(std::getline(lines, v));
-    const RouteResult ours = router.Route(a, c);
-    if (v == "none") {
-      EXPECT_FALSE(ours.found);
-      continue;
-    }
-    ASSERT_TRUE(ours.found);
-    EXPECT_NEAR(ours.length_m, std::stod(v), 1e-3) << g.nodes[a].id << " -> " << g.nodes[c].id;
-    ++compared;
-  }
-  EXPECT_GT(compared, 50u);
+  EXPECT_GT(CompareWithTool(g, pairs, r.out, "none"), 50u);
 }
 
 TEST(RoutingTools, PgRoutingAgreesWithinAMillimetre) {
@@ -390,22 +400,7 @@ TEST(RoutingTools, PgRoutingAgreesWithinAMillimetre) {
   std::ofstream(dir / "q.sql") << sql;
   r = test::Run(harness + " psql " + pg + " " + port + " -At -f " + (dir / "q.sql"));
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  std::istringstream lines(r.out);
-  Router router(g);
-  size_t compared = 0;
-  for (auto [a, c] : pairs) {
-    std::string v;
-    ASSERT_TRUE(std::getline(lines, v)) << r.out;
-    const RouteResult ours = router.Route(a, c);
-    if (v == "-1") {
-      EXPECT_FALSE(ours.found);
-      continue;
-    }
-    ASSERT_TRUE(ours.found);
-    EXPECT_NEAR(ours.length_m, std::stod(v), 1e-3) << g.nodes[a].id << " -> " << g.nodes[c].id;
-    ++compared;
-  }
-  EXPECT_GT(compared, 30u);
+  EXPECT_GT(CompareWithTool(g, pairs, r.out, "-1"), 30u);
 }
 
 TEST(RoutingTools, GraphExportsCarryTheGraph) {
