@@ -522,6 +522,8 @@ Router::Router(const NavGraph& g, int landmarks)
       prev_edge_(g.nodes.size()),
       stamp_(g.nodes.size(), 0),
       settled_(g.nodes.size(), 0),
+      hstamp_(g.nodes.size(), 0),
+      hval_(g.nodes.size(), 0),
       goal_(g.nodes.size(), 0) {
   if (g.nodes.empty() || landmarks <= 0) return;
   // Farthest-first landmarks: each the node farthest (by path) from those chosen so far.
@@ -533,9 +535,10 @@ Router::Router(const NavGraph& g, int landmarks)
     for (size_t i = 0; i < d0.size(); ++i)
       if (std::isfinite(d0[i]) && d0[i] > far) far = d0[i], next = static_cast<int>(i);
   }
+  std::vector<std::vector<double>> per_landmark;
   for (int k = 0; k < landmarks; ++k) {
-    landmark_dist_.push_back(Dijkstra(next));
-    const auto& d = landmark_dist_.back();
+    per_landmark.push_back(Dijkstra(next));
+    const auto& d = per_landmark.back();
     double far = -1;
     int pick = -1;
     for (size_t i = 0; i < d.size(); ++i) {
@@ -545,6 +548,10 @@ Router::Router(const NavGraph& g, int landmarks)
     if (pick < 0 || far <= 0) break;
     next = pick;
   }
+  landmarks_ = static_cast<int>(per_landmark.size());
+  landmark_dist_.assign(g.nodes.size() * landmarks_, 0);
+  for (size_t v = 0; v < g.nodes.size(); ++v)
+    for (int k = 0; k < landmarks_; ++k) landmark_dist_[v * landmarks_ + k] = per_landmark[k][v];
 }
 
 std::vector<double> Router::Dijkstra(int source) const {
@@ -582,6 +589,7 @@ RouteResult Router::Search(int from, const std::vector<int>& targets, bool step_
   if (++now_ == 0) {
     std::fill(stamp_.begin(), stamp_.end(), 0);
     std::fill(settled_.begin(), settled_.end(), 0);
+    std::fill(hstamp_.begin(), hstamp_.end(), 0);
     now_ = 1;
   }
   for (int t : targets)
@@ -591,15 +599,17 @@ RouteResult Router::Search(int from, const std::vector<int>& targets, bool step_
   // Landmark bounds are valid for the full graph; a step-free search only removes edges,
   // which can only lengthen paths, so they stay admissible.
   std::vector<double>& lt = goal_landmark_;
-  lt.clear();
-  for (const auto& d : landmark_dist_) lt.push_back(d[goal]);
+  lt.assign(landmark_dist_.begin() + static_cast<long>(goal) * landmarks_,
+            landmark_dist_.begin() + static_cast<long>(goal + 1) * landmarks_);
   auto h = [&](int v) {
     if (!astar) return 0.0;
+    if (hstamp_[v] == now_) return hval_[v];  // a node is often reached more than once
     double best = (g_.nodes[v].position - goal_pos).norm();
-    for (size_t k = 0; k < landmark_dist_.size(); ++k) {
-      const double dv = landmark_dist_[k][v];
-      if (std::isfinite(dv) && std::isfinite(lt[k])) best = std::max(best, std::abs(lt[k] - dv));
-    }
+    const double* dv = landmark_dist_.data() + static_cast<size_t>(v) * landmarks_;
+    for (int k = 0; k < landmarks_; ++k)
+      if (std::isfinite(dv[k]) && std::isfinite(lt[k])) best = std::max(best, std::abs(lt[k] - dv[k]));
+    hstamp_[v] = now_;
+    hval_[v] = best;
     return best;
   };
   // A binary heap in a member vector: no allocation once warm.

@@ -122,9 +122,13 @@ class Router {
   const NavGraph& g_;
   std::vector<double> dist_;
   std::vector<int> prev_edge_;
-  std::vector<uint32_t> stamp_, settled_;
+  std::vector<uint32_t> stamp_, settled_, hstamp_;
+  std::vector<double> hval_;
   std::vector<uint8_t> goal_;
-  std::vector<std::vector<double>> landmark_dist_;  // per landmark, distance to every node
+  // Landmark distances node-major (node v's L values side by side): the heuristic of one
+  // node reads one or two cache lines instead of L scattered ones.
+  std::vector<double> landmark_dist_;
+  int landmarks_ = 0;
   std::vector<double> goal_landmark_;
   std::vector<std::pair<double, int>> heap_;
   uint32_t now_ = 0;
