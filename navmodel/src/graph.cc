@@ -852,6 +852,7 @@ std::vector<std::string> DescribeRoute(const Building& b, const NavGraph& g, con
   double leg = 0;              // metres walked since the last instruction
   const Space* in = start;     // where we are
   bool first_door = true;
+  bool after_door = false;
   auto flush_leg = [&](const std::string& what) {
     if (leg >= 3 && in && in->kind == SpaceKind::kCorridor) out.push_back("follow the corridor " + Metres(leg));
     else if (leg >= 3) out.push_back("walk " + Metres(leg) + " through " + Label(in));
@@ -902,11 +903,15 @@ std::vector<std::string> DescribeRoute(const Building& b, const NavGraph& g, con
         // Leaving through an exit door's centre.
       }
       heading = dir;
+      after_door = true;
       continue;
     }
     const std::string t = Turn(heading, dir);
-    if (!t.empty() && heading.squaredNorm() > 0 && dir.norm() > 0.5 && leg >= 1) flush_leg(t);
+    // Right after a door the first turn counts even before a metre is walked (the way into
+    // a corridor is a step across it, then along it).
+    if (!t.empty() && heading.squaredNorm() > 0 && dir.norm() > 0.5 && (leg >= 1 || after_door)) flush_leg(t);
     leg += e.length_m;
+    if (leg >= 1.5) after_door = false;
     if (dir.norm() > 0.05) heading = dir;
   }
   const NavNode& last = g.nodes[r.nodes.back()];
