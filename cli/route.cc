@@ -25,12 +25,6 @@ std::string Lower(std::string s) {
   return s;
 }
 
-std::string SpaceLabel(const Space& s) {
-  if (!s.ref.empty()) return s.ref;
-  if (!s.name.empty()) return s.name;
-  return s.id;
-}
-
 struct Place {
   std::vector<int> nodes;  // candidates (several: the nearest is taken)
   std::string label;
@@ -229,10 +223,7 @@ std::function<int()> SetupEvacuate(CLI::App* app) {
     size_t unreachable = 0;
     double worst = 0;
     std::string worst_space;
-    std::vector<const Storey*> storeys;
-    for (const auto& st : b.storeys) storeys.push_back(&st);
-    std::stable_sort(storeys.begin(), storeys.end(), [](const Storey* x, const Storey* y) { return x->index < y->index; });
-    for (const Storey* st : storeys)
+    for (const Storey* st : b.StoreysByIndex())
       for (const auto& sp : st->spaces) {
         if (sp.kind == SpaceKind::kShaft) continue;  // not walkable
         const int n = g.SpaceNode(sp.id);
@@ -285,9 +276,8 @@ std::function<int()> SetupEvacuate(CLI::App* app) {
         const char* what = d.what == W::kDrawnNotComputed   ? "drawn, but no computed route passes"
                            : d.what == W::kComputedNotDrawn ? "computed routes pass, not drawn"
                                                             : "the drawn arrow points against the computed flow";
-        std::string where = d.space;
-        for (const auto& st : b.storeys)
-          if (const Space* sp = st.FindSpace(d.space)) where = SpaceLabel(*sp);
+        const Space* sp = b.FindSpace(d.space);
+        const std::string where = sp ? SpaceLabel(*sp) : d.space;
         if (shown++ < 12)
           std::cout << "  disagree: " << what << ", " << FormatFixed(d.length_m, 1) << " m in "
                     << (where.empty() ? "no space" : where) << " at (" << FormatFixed(d.at.x(), 1) << ", "

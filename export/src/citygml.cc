@@ -75,7 +75,7 @@ class CityGmlWriter {
           ids_.Make(id + "_p");  // reserved for its polygon and multi-surface
           ids_.Make(id + "_ms");
         }
-    for (const Storey* st : SortedStoreys(b_))
+    for (const Storey* st : b_.StoreysByIndex())
       n_.storeys[st] = ids_.Make(n_.building + "_storey" + std::to_string(st->index));
   }
 
@@ -219,7 +219,7 @@ class CityGmlWriter {
   void StoreyAttributes() {
     int above = 0, below = 0;
     std::string heights_above, heights_below;
-    for (const Storey* st : SortedStoreys(b_)) {
+    for (const Storey* st : b_.StoreysByIndex()) {
       std::string& list = st->index >= 0 ? heights_above : heights_below;
       (st->index >= 0 ? above : below)++;
       if (!list.empty()) list += ' ';
@@ -275,7 +275,7 @@ class CityGmlWriter {
         Room(s);
         w_.End();
       }
-      for (const Storey* st : SortedStoreys(b_)) {
+      for (const Storey* st : b_.StoreysByIndex()) {
         w_.Start("bldg:buildingSubdivision");
         w_.Start("bldg:Storey");
         w_.Attr("gml:id", n_.storeys.at(st));

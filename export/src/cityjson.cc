@@ -107,7 +107,7 @@ void WriteCityJson(const Building& b, const std::string& path, Report* report) {
 
   std::map<const Storey*, std::string> storey_ids;
   std::map<const Storey*, json> storey_children;
-  for (const Storey* st : SortedStoreys(b)) {
+  for (const Storey* st : b.StoreysByIndex()) {
     storey_ids[st] = ids.Make(bid + "_storey" + std::to_string(st->index));
     storey_children[st] = json::array();
   }
@@ -153,7 +153,7 @@ void WriteCityJson(const Building& b, const std::string& path, Report* report) {
                     {"geometry", geometry}};
     storey_children[s.storey].push_back(rid);
   }
-  for (const Storey* st : SortedStoreys(b)) {
+  for (const Storey* st : b.StoreysByIndex()) {
     json attr = {{"storey", st->index}, {"elevation_m", st->elevation_m}, {"height_m", st->height_m}};
     if (!st->name.empty()) attr["name"] = st->name;
     json obj = {{"type", "BuildingStorey"}, {"parents", json::array({bid})}, {"attributes", attr}};

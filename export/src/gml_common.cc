@@ -74,10 +74,5 @@ void ReportReplaced(const XmlWriter& w, const std::string& format, Report* repor
                     " character sequence(s) XML cannot carry were replaced by U+FFFD");
 }
 
-std::string SpaceLabel(const Space& s) {
-  if (!s.ref.empty()) return s.ref;
-  if (!s.name.empty()) return s.name;
-  return s.id;
-}
 
 }  // namespace indoorkit::exporter

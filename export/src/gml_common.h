@@ -23,7 +23,4 @@ void WriteSrs(XmlWriter& w, const Frame& frame);
 /// Adds a finding if the writer had to replace characters.
 void ReportReplaced(const XmlWriter& w, const std::string& format, Report* report);
 
-/// The name a format should show for a space: its ref, else its name, else its id.
-std::string SpaceLabel(const Space& s);
-
 }  // namespace indoorkit::exporter

@@ -173,7 +173,7 @@ void WriteIndoorGml(const Building& b, const std::string& path, Report* report) 
   }
 
   // Interior walls between two spaces: non-navigable boundaries on the centre line.
-  for (const Storey* st : SortedStoreys(b))
+  for (const Storey* st : b.StoreysByIndex())
     for (const auto& w : st->walls) {
       if (w.left_space.empty() || w.right_space.empty() || w.Length() <= 0) continue;
       const auto l = space_cell.find({st, w.left_space}), r = space_cell.find({st, w.right_space});

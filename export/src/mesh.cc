@@ -169,7 +169,7 @@ std::vector<Mesh> BuildMeshes(const Building& b, Report* report) {
     for (const auto& f : s.faces) AddFace(f, &m, &fallbacks);
     meshes.push_back(std::move(m));
   }
-  for (const Storey* st : SortedStoreys(b)) {
+  for (const Storey* st : b.StoreysByIndex()) {
     const double z0 = st->elevation_m;
     // All walls of a storey in one mesh: thousands of wall meshes would only cost draw calls.
     Mesh walls;

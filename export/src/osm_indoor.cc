@@ -85,7 +85,7 @@ void WriteOsmIndoor(const Building& b, const std::string& path, Report* report) 
   if (!b.georeference)
     throw InputError("model " + b.id + " is not georeferenced: OSM needs WGS84 coordinates (run `indoorkit plan` with --osm)");
   OsmBuilder out(*b.georeference);
-  const auto storeys = SortedStoreys(b);
+  const auto storeys = b.StoreysByIndex();
   int above = 0, below = 0;
   for (const Storey* st : storeys) (st->index >= 0 ? above : below)++;
   if (!b.footprint.outer.empty()) {

@@ -59,13 +59,6 @@ Vec2 Frame::MapXY(const Vec2& local) const {
 
 double Frame::MapZ(double z) const { return Round(h0_ + z); }
 
-std::vector<const Storey*> SortedStoreys(const Building& b) {
-  std::vector<const Storey*> out;
-  for (const auto& s : b.storeys) out.push_back(&s);
-  std::stable_sort(out.begin(), out.end(), [](const Storey* a, const Storey* c) { return a->index < c->index; });
-  return out;
-}
-
 namespace {
 
 bool Valid(const Polygon& p) {
@@ -149,7 +142,7 @@ void CheckFinite(const Building& b) {
 
 BuildingShape BuildShapes(const Building& b, const Frame& frame, Report* report) {
   BuildingShape out;
-  const auto storeys = SortedStoreys(b);
+  const auto storeys = b.StoreysByIndex();
   double zlo = 0, zhi = 3.0;
   if (!storeys.empty()) {
     zlo = storeys.front()->elevation_m;

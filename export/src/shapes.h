@@ -86,7 +86,5 @@ class IdMaker {
   std::set<std::string> used_;
 };
 
-/// Storeys sorted by index (the model keeps them in any order).
-std::vector<const Storey*> SortedStoreys(const Building& b);
 
 }  // namespace indoorkit::exporter

@@ -99,9 +99,7 @@ class Builder {
   Builder(const Building& b, const GraphOptions& o, Report* r) : b_(b), o_(o), report_(r) {}
 
   NavGraph Build() {
-    std::vector<const Storey*> storeys;
-    for (const auto& s : b_.storeys) storeys.push_back(&s);
-    std::stable_sort(storeys.begin(), storeys.end(), [](const Storey* x, const Storey* y) { return x->index < y->index; });
+    const std::vector<const Storey*> storeys = b_.StoreysByIndex();
     for (const Storey* st : storeys) StoreyGraph(*st);
     for (size_t i = 0; i < storeys.size(); ++i) Vertical(storeys, i);
     g_.BuildAdjacency();
@@ -386,8 +384,6 @@ class Builder {
     }
   }
 
-  const Space* FindSpace(const Storey& st, const std::string& id) const { return st.FindSpace(id); }
-
   // Stairs and elevators between storey i and the next one up.
   void Vertical(const std::vector<const Storey*>& storeys, size_t i) {
     if (i + 1 >= storeys.size()) return;
@@ -485,10 +481,7 @@ NavGraph BuildNavGraph(const Building& b, const GraphOptions& options, Report* r
 
 std::vector<DualLink> BuildDualGraph(const Building& b) {
   std::vector<DualLink> out;
-  std::vector<const Storey*> storeys;
-  for (const auto& s : b.storeys) storeys.push_back(&s);
-  std::stable_sort(storeys.begin(), storeys.end(), [](const Storey* x, const Storey* y) { return x->index < y->index; });
-  for (const Storey* st : storeys)
+  for (const Storey* st : b.StoreysByIndex())
     for (const auto& o : st->openings) {
       if (o.kind == OpeningKind::kWindow || (o.space_a.empty() && o.space_b.empty())) continue;
       DualLink l;
@@ -721,9 +714,8 @@ std::vector<EscapeRouteComparison> CompareEscapeRoutes(const Building& b, const 
       const int w = g.edges[e].a == v ? g.edges[e].b : g.edges[e].a;
       if (!seen[e] && g.nodes[v].storey == g.nodes[w].storey) {
         seen[e] = 1;
-        bool corridor = false;
-        for (const auto& st : b.storeys)
-          if (const Space* sp = st.FindSpace(g.edges[e].space)) corridor = sp->kind == SpaceKind::kCorridor;
+        const Space* sp = b.FindSpace(g.edges[e].space);
+        const bool corridor = sp && sp->kind == SpaceKind::kCorridor;
         used[g.nodes[v].storey].push_back({g.nodes[v].position.head<2>(), g.nodes[w].position.head<2>(), corridor});
       }
       v = w;
@@ -823,12 +815,6 @@ std::string Label(const Space* s) {
   return std::string("the ") + SpaceKindName(s->kind);
 }
 
-const Space* SpaceById(const Building& b, const std::string& id) {
-  for (const auto& st : b.storeys)
-    if (const Space* s = st.FindSpace(id)) return s;
-  return nullptr;
-}
-
 std::string Turn(const Vec2& from, const Vec2& to) {
   if (from.squaredNorm() < 1e-12 || to.squaredNorm() < 1e-12) return "";
   const double cross = from.x() * to.y() - from.y() * to.x();
@@ -847,7 +833,7 @@ std::vector<std::string> DescribeRoute(const Building& b, const NavGraph& g, con
   std::vector<std::string> out;
   if (!r.found || r.nodes.empty()) return out;
   const NavNode& first = g.nodes[r.nodes.front()];
-  const Space* start = SpaceById(b, first.space);
+  const Space* start = b.FindSpace(first.space);
   Vec2 heading(0, 0);
   double leg = 0;              // metres walked since the last instruction
   const Space* in = start;     // where we are
@@ -876,7 +862,7 @@ std::vector<std::string> DescribeRoute(const Building& b, const NavGraph& g, con
       flush_leg(std::string(e.stairs ? "take the stairs " + upd : "take the lift " + upd) + " to level " +
                 std::to_string(final_level));
       k = last;
-      in = SpaceById(b, g.nodes[r.nodes[last + 1]].space);
+      in = b.FindSpace(g.nodes[r.nodes[last + 1]].space);
       heading = Vec2(0, 0);
       continue;
     }
@@ -897,7 +883,7 @@ std::vector<std::string> DescribeRoute(const Building& b, const NavGraph& g, con
           in = nullptr;
         }
       } else if (c.kind == NodeKind::kDoorSide) {
-        in = SpaceById(b, c.space);
+        in = b.FindSpace(c.space);
         if (!out.empty() && in) out.back() += " into " + Label(in);
       } else if (c.exit) {
         // Leaving through an exit door's centre.
@@ -919,7 +905,7 @@ std::vector<std::string> DescribeRoute(const Building& b, const NavGraph& g, con
     flush_leg("");
     if (out.empty() || out.back().find("exit the building") == std::string::npos) out.push_back("exit the building");
   } else {
-    flush_leg("you have arrived at " + Label(SpaceById(b, last.space)));
+    flush_leg("you have arrived at " + Label(b.FindSpace(last.space)));
   }
   return out;
 }

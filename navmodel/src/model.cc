@@ -1,5 +1,7 @@
 #include "indoorkit/navmodel/model.h"
 
+#include <algorithm>
+
 #include <cstring>
 
 namespace indoorkit {
@@ -40,6 +42,25 @@ const Wall* Storey::FindWall(const std::string& id) const {
   for (const auto& w : walls)
     if (w.id == id) return &w;
   return nullptr;
+}
+
+std::string SpaceLabel(const Space& s) {
+  if (!s.ref.empty()) return s.ref;
+  if (!s.name.empty()) return s.name;
+  return s.id;
+}
+
+const Space* Building::FindSpace(const std::string& id) const {
+  for (const auto& st : storeys)
+    if (const Space* s = st.FindSpace(id)) return s;
+  return nullptr;
+}
+
+std::vector<const Storey*> Building::StoreysByIndex() const {
+  std::vector<const Storey*> out;
+  for (const auto& s : storeys) out.push_back(&s);
+  std::stable_sort(out.begin(), out.end(), [](const Storey* a, const Storey* b) { return a->index < b->index; });
+  return out;
 }
 
 const Storey* Building::FindStorey(int index) const {

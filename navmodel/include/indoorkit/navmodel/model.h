@@ -41,6 +41,9 @@ struct Space {
   Provenance provenance;
 };
 
+/// What a person reads on the door: the room number, else the name, else the id.
+std::string SpaceLabel(const Space& s);
+
 struct Wall {
   std::string id;
   Vec2 start{0, 0};  ///< centre line
@@ -125,6 +128,10 @@ struct Building {
   Provenance provenance;
 
   const Storey* FindStorey(int index) const;
+  /// The space with this id on any storey (ids are unique within the building), or null.
+  const Space* FindSpace(const std::string& id) const;
+  /// The storeys in index order (the model keeps them in any order).
+  std::vector<const Storey*> StoreysByIndex() const;
   size_t SpaceCount() const;
 };
 
