@@ -94,6 +94,62 @@ bool SegmentInsidePolygon(const Vec2& a, const Vec2& b, const Polygon& polygon) 
 
 namespace {
 
+// Stairs and lifts that join storey i to the next one up: a Stair record's space and the
+// stairs space above it, and stacked stairs/lift spaces overlapping by >= 30 % (plans have no
+// Stair records). The dual graph and the walkable network both take their vertical links
+// from here.
+struct StackedPair {
+  int lower_storey = 0, upper_storey = 0;
+  const Space* lower = nullptr;
+  const Space* upper = nullptr;
+  bool stairs = true;  // else a lift
+  double run_m = 0, rise_m = 0;
+  std::string via;     // stair id, or the lift space's id
+};
+
+std::vector<StackedPair> StackedPairs(const Building& b, Report* report) {
+  std::vector<StackedPair> out;
+  const std::vector<const Storey*> storeys = b.StoreysByIndex();
+  for (size_t i = 0; i + 1 < storeys.size(); ++i) {
+    const Storey& lo = *storeys[i];
+    const Storey& hi = *storeys[i + 1];
+    const double rise = hi.elevation_m - lo.elevation_m;
+    std::set<std::pair<std::string, std::string>> linked;
+    auto best_above = [&](const Space& s, SpaceKind kind) -> const Space* {
+      const Space* best = nullptr;
+      double best_a = 0.3 * Area(s.polygon);
+      for (const auto& u : hi.spaces) {
+        if (u.kind != kind) continue;
+        const double a = IntersectionArea(u.polygon, s.polygon);
+        if (a > best_a) best_a = a, best = &u;
+      }
+      return best;
+    };
+    auto add = [&](const Space& a, const Space& u, bool stairs, double run, const std::string& via) {
+      if (!linked.insert({a.id, u.id}).second) return;
+      out.push_back({lo.index, hi.index, &a, &u, stairs, run, rise, via});
+    };
+    for (const auto& stair : lo.stairs) {
+      const Space* s = lo.FindSpace(stair.space);
+      if (!s || stair.to_storey != hi.index) continue;
+      const Space* up = best_above(*s, SpaceKind::kStairs);
+      if (!up) {
+        if (report)
+          report->Add(Code::kGraphStairsUnlinked, Severity::kWarning, "graph", stair.id,
+                      "no stairs space above on storey " + std::to_string(hi.index) + "; the flight is not walkable");
+        continue;
+      }
+      add(*s, *up, true, stair.steps > 0 ? stair.steps * stair.tread_m : 0, stair.id);
+    }
+    for (const auto& s : lo.spaces) {
+      if (s.kind != SpaceKind::kStairs && s.kind != SpaceKind::kElevator) continue;
+      const Space* up = best_above(s, s.kind);
+      if (up) add(s, *up, s.kind == SpaceKind::kStairs, rise / 0.17 * 0.29, s.id);
+    }
+  }
+  return out;
+}
+
 class Builder {
  public:
   Builder(const Building& b, const GraphOptions& o, Report* r) : b_(b), o_(o), report_(r) {}
@@ -101,7 +157,7 @@ class Builder {
   NavGraph Build() {
     const std::vector<const Storey*> storeys = b_.StoreysByIndex();
     for (const Storey* st : storeys) StoreyGraph(*st);
-    for (size_t i = 0; i < storeys.size(); ++i) Vertical(storeys, i);
+    Vertical();
     g_.BuildAdjacency();
     // Spaces no door reaches are unreachable: say so.
     std::vector<int> comp = Components();
@@ -384,63 +440,27 @@ class Builder {
     }
   }
 
-  // Stairs and elevators between storey i and the next one up.
-  void Vertical(const std::vector<const Storey*>& storeys, size_t i) {
-    if (i + 1 >= storeys.size()) return;
-    const Storey& lo = *storeys[i];
-    const Storey& hi = *storeys[i + 1];
-    const double rise = hi.elevation_m - lo.elevation_m;
-    std::set<std::pair<std::string, std::string>> linked;
-    auto best_above = [&](const Space& s, SpaceKind kind) -> const Space* {
-      const Space* best = nullptr;
-      double best_a = 0.3 * Area(s.polygon);
-      for (const auto& u : hi.spaces) {
-        if (u.kind != kind) continue;
-        const double a = IntersectionArea(u.polygon, s.polygon);
-        if (a > best_a) best_a = a, best = &u;
-      }
-      return best;
-    };
-    auto link = [&](const Space& a, const Space& b, bool stairs, double run, const std::string& via) {
-      const auto ia = anchor_.find(a.id), ib = anchor_.find(b.id);
-      if (ia == anchor_.end() || ib == anchor_.end()) return;
-      const int na = ia->second, nb = ib->second;
-      if ( !linked.insert({a.id, b.id}).second) return;
+  // Stairs and lifts between storeys: an edge between the anchors of each stacked pair.
+  void Vertical() {
+    for (const StackedPair& p : StackedPairs(b_, report_)) {
+      const auto ia = anchor_.find(p.lower->id), ib = anchor_.find(p.upper->id);
+      if (ia == anchor_.end() || ib == anchor_.end()) continue;
       NavEdge e;
-      e.a = na;
-      e.b = nb;
-      const double horiz = (g_.nodes[na].position - g_.nodes[nb].position).head<2>().norm();
-      if (stairs) {
-        e.length_m = std::hypot(std::max(run, horiz), rise);
+      e.a = ia->second;
+      e.b = ib->second;
+      const double horiz = (g_.nodes[e.a].position - g_.nodes[e.b].position).head<2>().norm();
+      if (p.stairs) {
+        e.length_m = std::hypot(std::max(p.run_m, horiz), p.rise_m);
         e.time_s = e.length_m / o_.stairs_speed_mps;
         e.stairs = true;
         e.accessible = false;
       } else {
-        e.length_m = std::abs(rise) + horiz;
-        e.time_s = o_.elevator_wait_s + std::abs(rise) / o_.elevator_speed_mps;
+        e.length_m = std::abs(p.rise_m) + horiz;
+        e.time_s = o_.elevator_wait_s + std::abs(p.rise_m) / o_.elevator_speed_mps;
         e.elevator = true;
       }
-      e.space = via;
+      e.space = p.via;
       g_.edges.push_back(e);
-    };
-    for (const auto& stair : lo.stairs) {
-      const Space* s = lo.FindSpace(stair.space);
-      if (!s || stair.to_storey != hi.index) continue;
-      const Space* up = best_above(*s, SpaceKind::kStairs);
-      if (!up) {
-        if (report_)
-          report_->Add(Code::kGraphStairsUnlinked, Severity::kWarning, "graph", stair.id,
-                       "no stairs space above on storey " + std::to_string(hi.index) + "; the flight is not walkable");
-        continue;
-      }
-      link(*s, *up, true, stair.steps > 0 ? stair.steps * stair.tread_m : 0, stair.id);
-    }
-    // Stacked stairs without a Stair record (plans), and elevators.
-    for (const auto& s : lo.spaces) {
-      if (s.kind != SpaceKind::kStairs && s.kind != SpaceKind::kElevator) continue;
-      const Space* up = best_above(s, s.kind);
-      if (!up) continue;
-      link(s, *up, s.kind == SpaceKind::kStairs, rise / 0.17 * 0.29, s.id);
     }
   }
 
@@ -491,17 +511,14 @@ std::vector<DualLink> BuildDualGraph(const Building& b) {
       l.via = o.id;
       out.push_back(l);
     }
-  // Vertical links as the walkable network makes them.
-  const NavGraph g = BuildNavGraph(b);
-  for (const auto& e : g.edges) {
-    if (!e.stairs && !e.elevator) continue;
+  for (const StackedPair& p : StackedPairs(b, nullptr)) {
     DualLink l;
-    l.kind = e.stairs ? DualLink::Kind::kStairs : DualLink::Kind::kElevator;
-    l.storey_a = g.nodes[e.a].storey;
-    l.storey_b = g.nodes[e.b].storey;
-    l.space_a = g.nodes[e.a].space;
-    l.space_b = g.nodes[e.b].space;
-    l.via = e.space;
+    l.kind = p.stairs ? DualLink::Kind::kStairs : DualLink::Kind::kElevator;
+    l.storey_a = p.lower_storey;
+    l.storey_b = p.upper_storey;
+    l.space_a = p.lower->id;
+    l.space_b = p.upper->id;
+    l.via = p.via;
     out.push_back(l);
   }
   return out;
