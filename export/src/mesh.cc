@@ -57,12 +57,6 @@ struct Mesh {
   std::vector<uint32_t> indices;
 };
 
-// 2D coordinates in the face's plane, counter-clockwise seen along the normal.
-Vec2 Project(const Vec3& p, int axis, bool flip) {
-  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-  return flip ? Vec2(p[v], p[u]) : Vec2(p[u], p[v]);
-}
-
 void MarkDomains(CDT& cdt) {
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
   std::deque<CDT::Face_handle> border{cdt.infinite_face()};
@@ -95,10 +89,6 @@ void MarkDomains(CDT& cdt) {
 void AddFace(const Face& face, Mesh* m, size_t* fallbacks) {
   const Vec3 n = FaceNormal(face);
   if (n.squaredNorm() == 0) return;
-  int axis = 0;
-  if (std::abs(n.y()) > std::abs(n[axis])) axis = 1;
-  if (std::abs(n.z()) > std::abs(n[axis])) axis = 2;
-  const bool flip = n[axis] < 0;
   std::vector<Vec3> verts;
   std::vector<std::array<int, 3>> tris;
   auto push_ring = [&](const Ring3& r) {
@@ -107,11 +97,11 @@ void AddFace(const Face& face, Mesh* m, size_t* fallbacks) {
   push_ring(face.outer);
   for (const auto& h : face.holes) push_ring(h);
   // Convex faces without holes (every wall, most rooms) are fanned; the rest go to CGAL.
-  bool convex = face.holes.empty() && face.outer.size() >= 3;
-  for (size_t i = 0; convex && i < face.outer.size(); ++i) {
-    const size_t k = face.outer.size();
-    const Vec2 a = Project(face.outer[i], axis, flip), b = Project(face.outer[(i + 1) % k], axis, flip),
-               c = Project(face.outer[(i + 2) % k], axis, flip);
+  const Ring outer2 = ProjectToPlane(face.outer, n);
+  bool convex = face.holes.empty() && outer2.size() >= 3;
+  for (size_t i = 0; convex && i < outer2.size(); ++i) {
+    const size_t k = outer2.size();
+    const Vec2 &a = outer2[i], &b = outer2[(i + 1) % k], &c = outer2[(i + 2) % k];
     convex = (b - a).x() * (c - b).y() - (b - a).y() * (c - b).x() > 1e-12;
   }
   if (convex) {
@@ -122,8 +112,9 @@ void AddFace(const Face& face, Mesh* m, size_t* fallbacks) {
       int base = 0;
       auto insert_ring = [&](const Ring3& r) {
         std::vector<CDT::Vertex_handle> vh;
+        const Ring r2 = ProjectToPlane(r, n);
         for (size_t i = 0; i < r.size(); ++i) {
-          const Vec2 q = Project(r[i], axis, flip);
+          const Vec2& q = r2[i];
           auto v = cdt.insert(K::Point_2(q.x(), q.y()));
           v->info() = base + static_cast<int>(i);
           vh.push_back(v);

@@ -24,9 +24,9 @@ Vec3 Newell(const Ring3& r) {
   return n;  // length = 2 x area
 }
 
-// 2D coordinates in the face's plane: drop the axis the normal is largest along, keeping
-// the orientation (so a counter-clockwise ring seen along +n stays counter-clockwise).
-Ring Project(const Ring3& r, const Vec3& n) {
+}  // namespace
+
+Ring ProjectToPlane(const Ring3& r, const Vec3& n) {
   int axis = 0;
   if (std::abs(n.y()) > std::abs(n[axis])) axis = 1;
   if (std::abs(n.z()) > std::abs(n[axis])) axis = 2;
@@ -37,6 +37,8 @@ Ring Project(const Ring3& r, const Vec3& n) {
   for (const auto& p : r) out.push_back(flip ? Vec2(p[v], p[u]) : Vec2(p[u], p[v]));
   return out;
 }
+
+namespace {
 
 using Key = std::tuple<long long, long long, long long>;
 
@@ -116,7 +118,7 @@ std::vector<SolidFinding> ValidateShell(const Shell& shell, const SolidCheckOpti
     const bool degenerate = n.squaredNorm() == 0;
     if (degenerate) n = pn;
     // Self-intersections and ring interactions, in the plane.
-    const Ring outer2 = Project(f.outer, n);
+    const Ring outer2 = ProjectToPlane(f.outer, n);
     if (RingSelfIntersects(outer2)) {
       add(SolidError::kRingSelfIntersection, id, "outer ring self-intersects");
       rings_ok = false;
@@ -125,7 +127,7 @@ std::vector<SolidFinding> ValidateShell(const Shell& shell, const SolidCheckOpti
       rings_ok = false;
     }
     for (const auto& h : f.holes) {
-      const Ring h2 = Project(h, n);
+      const Ring h2 = ProjectToPlane(h, n);
       if (RingSelfIntersects(h2)) add(SolidError::kRingSelfIntersection, id, "inner ring self-intersects");
       bool crosses = false;
       for (size_t i = 0; i < h2.size() && !crosses; ++i)

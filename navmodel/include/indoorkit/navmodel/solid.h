@@ -68,6 +68,10 @@ double FaceArea(const Face& face);
 /// Unit normal of a face's outer ring (Newell's method); zero for a degenerate ring.
 Vec3 FaceNormal(const Face& face);
 
+/// 2D coordinates of a ring in the plane with normal `n`: the axis n is largest along is
+/// dropped, keeping the orientation (counter-clockwise seen along +n stays counter-clockwise).
+Ring ProjectToPlane(const Ring3& ring, const Vec3& n);
+
 /// The prism over a 2D polygon from z0 to z1 (z1 > z0): bottom (normal down), top (normal
 /// up), one vertical quad per edge of the outer ring and of every hole, all outward.
 /// The polygon is oriented first (outer counter-clockwise, holes clockwise).
