@@ -1,9 +1,11 @@
 // Stages 2-5: enhancement, binarization, signal colours, wall bridging, spaces.
 #include <opencv2/imgproc.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/ximgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "indoorkit/navmodel/error.h"
 #include "stages.h"
@@ -15,6 +17,7 @@ namespace indoorkit::plans {
 namespace indoorkit {
 void ExtractOptions::Check() const {
   IK_CHECK(dark_threshold > 0 && dark_threshold < 1);
+  IK_CHECK(line_dip > 0 && line_dip < 1);
   IK_CHECK(colour_saturation_min > 0 && colour_saturation_min < 1);
   IK_CHECK_GT(exterior_wall_m, 0);
   IK_CHECK_GT(max_bridge_gap_m, 0);
@@ -71,15 +74,36 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   cv::split(hsv, hch);
   e.colour = (hch[1] > opt.colour_saturation_min * 255) & (hch[2] > 70);
   cv::morphologyEx(e.colour, e.colour, cv::MORPH_OPEN, cv::Mat());
+  const cv::Mat1b colour_core = e.colour.clone();
   cv::dilate(e.colour, e.colour, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+  // The blurred rim of a symbol is dark but still tinted; a wall the symbol touches (an
+  // arrow pointing into a doorway) is dark and neutral and stays ink.
+  const cv::Mat1b rim = e.colour & ~colour_core & (hch[1] > 0.4 * opt.colour_saturation_min * 255);
   // Ink: dark in absolute terms, or a thin line darker than its surroundings (black top-hat),
   // which keeps thin partitions that blur and JPEG leave only half dark; 1-pixel breaks are
   // healed.
   cv::Mat1b blackhat;
   cv::morphologyEx(e.gray, blackhat, cv::MORPH_BLACKHAT, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(9, 9)));
-  e.dark = ((e.gray < opt.dark_threshold * 255) | (blackhat > 40)) & ~e.colour;
+  // Faint thin lines (partitions drawn hairline, then blurred by the camera) dip only 10-20 %
+  // below the paper: averaged along the drawing's axes first, a line keeps its dip while
+  // noise and texture average out, so a much lower threshold holds. Step edges between
+  // coloured fills give no dip and no response.
+  cv::Mat1b lines = cv::Mat1b::zeros(e.gray.size());
+  {
+    const int along = 9, across = 9;
+    for (int axis = 0; axis < 2; ++axis) {
+      cv::Mat1b sm, cl;
+      cv::blur(e.gray, sm, axis == 0 ? cv::Size(along, 1) : cv::Size(1, along));
+      cv::morphologyEx(sm, cl, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, axis == 0 ? cv::Size(1, across) : cv::Size(across, 1)));
+      lines |= (cl - sm) > opt.line_dip * 255;
+    }
+    // ... and the pixel itself is darker than its surroundings: the averaging smears glyphs
+    // of a label into a bar, but the paper between them does not dip.
+    lines &= blackhat > 0.4 * opt.line_dip * 255;
+  }
+  e.dark = ((e.gray < opt.dark_threshold * 255) | (blackhat > 40) | lines) & ~colour_core & ~rim;
   cv::morphologyEx(e.dark, e.dark, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-  e.dark &= ~e.colour;
+  e.dark &= ~colour_core & ~rim;
   return e;
 }
 
@@ -174,6 +198,134 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   return pr;
 }
 
+namespace {
+
+// Signs that hang over walls: compact, nearly filled colour blobs of 0.25-1.5 m (route lines
+// and arrows are long or sparse and are left out: an arrow pointing at a door would otherwise
+// tie the room's label to the wall network).
+cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Rect& box, double s) {
+  cv::Mat1b out = cv::Mat1b::zeros(colour.size());
+  // Pictograms leave holes in a sign: fill them; then open away the route lines (narrower
+  // than a sign) that touch it.
+  cv::Mat1b filled = colour(box).clone();
+  {
+    std::vector<std::vector<cv::Point>> cs;
+    cv::findContours(filled.clone(), cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::drawContours(filled, cs, -1, 255, cv::FILLED);
+    const int k = std::max(9, int(std::lround(0.4 * s))) | 1;
+    cv::morphologyEx(filled, filled, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+  }
+  cv::Mat1i l, st;
+  cv::Mat c;
+  const int n = cv::connectedComponentsWithStats(filled, l, st, c, 8, CV_32S);
+  std::vector<uchar> sign(size_t(n), 0);
+  for (int i = 1; i < n; ++i) {
+    const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
+    const double fill = double(st(i, cv::CC_STAT_AREA)) / (double(w) * h);
+    sign[size_t(i)] = std::max(w, h) <= 1.5 * s && std::min(w, h) >= 0.25 * s && std::max(w, h) <= 1.6 * std::min(w, h) &&
+                      fill > 0.6;
+  }
+  for (int y = 0; y < l.rows; ++y)
+    for (int x = 0; x < l.cols; ++x)
+      if (sign[size_t(l(y, x))]) out(box.y + y, box.x + x) = 255;
+  return out;
+}
+
+// Closes, row by row, the gap between two wall runs when it is at most max_gap wide not
+// counting sign pixels (a wall hidden by a sign), and at most max_total in all.
+cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, int max_gap, int max_total) {
+  cv::Mat1b out = cv::Mat1b::zeros(runs.size());
+  for (int y = 0; y < runs.rows; ++y) {
+    const uchar* r = runs.ptr<uchar>(y);
+    const uchar* sg = signs.ptr<uchar>(y);
+    uchar* o = out.ptr<uchar>(y);
+    int last_end = -1;  // last wall pixel of the previous run
+    int open = 0;       // non-sign pixels since it
+    for (int x = 0; x < runs.cols; ++x) {
+      if (r[x]) {
+        if (last_end >= 0 && x - last_end - 1 > 0 && open <= max_gap && x - last_end - 1 <= max_total)
+          std::fill(o + last_end + 1, o + x, uchar(255));
+        last_end = x;
+        open = 0;
+      } else if (!sg[x]) {
+        ++open;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// The walls among the plan's ink. The wall network is the largest ink structure; signs that
+// hang over a wall cut it, so connectivity is taken through them (their pixels are not
+// walls). Other pieces count when they are long, or when they are straight and continue a wall
+// of the network on their own line across a gap no wider than a door (a wall between two door
+// gaps); labels, whose glyphs blur into bars, lie across a room, not on a wall's line.
+cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Rect& box, double s, int max_gap_px) {
+  cv::Mat1b linked;
+  cv::dilate(signs, linked, cv::Mat(), cv::Point(-1, -1), 2);
+  const cv::Mat1b conn = raw | linked;
+  cv::Mat1i wl, ws;
+  cv::Mat wc;
+  const int wn = cv::connectedComponentsWithStats(conn, wl, ws, wc, 8, CV_32S);
+  int largest = 0;
+  for (int i = 1; i < wn; ++i)
+    if (!largest || ws(i, cv::CC_STAT_AREA) > ws(largest, cv::CC_STAT_AREA)) largest = i;
+  std::vector<uchar> keep(size_t(wn), 0);
+  for (int i = 1; i < wn; ++i)
+    keep[size_t(i)] = i == largest || std::max(ws(i, cv::CC_STAT_WIDTH), ws(i, cv::CC_STAT_HEIGHT)) >= 4.0 * s;
+  auto paint = [&]() {
+    cv::Mat1b w = cv::Mat1b::zeros(raw.size());
+    for (int y = box.y; y < box.br().y; ++y)
+      for (int x = box.x; x < box.br().x; ++x)
+        if (raw(y, x) && keep[size_t(wl(y, x))]) w(y, x) = 255;
+    return w;
+  };
+  const int run = std::max(5, int(std::lround(0.5 * s)));
+  for (int pass = 0; pass < 2; ++pass) {
+    const cv::Mat1b w = paint();
+    cv::Mat1b runs[2];  // horizontal, vertical wall runs of the network so far
+    cv::morphologyEx(w, runs[0], cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
+    cv::morphologyEx(w, runs[1], cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
+    bool grew = false;
+    for (int i = 1; i < wn; ++i) {
+      if (keep[size_t(i)]) continue;
+      const int bx = ws(i, cv::CC_STAT_LEFT), by = ws(i, cv::CC_STAT_TOP);
+      const int bw = ws(i, cv::CC_STAT_WIDTH), bh = ws(i, cv::CC_STAT_HEIGHT);
+      const int len = std::max(bw, bh), th = std::min(bw, bh);
+      if (len < 0.3 * s || th > 0.45 * s || len < 3 * th) continue;
+      const bool horiz = bw >= bh;
+      const cv::Mat1b& r = runs[horiz ? 0 : 1];
+      const int cx = int(wc.at<double>(i, 0) + 0.5), cy = int(wc.at<double>(i, 1) + 0.5);
+      int found = 0;
+      for (int dir = -1; dir <= 1; dir += 2) {
+        // From the piece's end outwards along its line.
+        for (int k = 1; k <= max_gap_px; ++k) {
+          const int x = horiz ? (dir < 0 ? bx - k : bx + bw - 1 + k) : cx;
+          const int y = horiz ? cy : (dir < 0 ? by - k : by + bh - 1 + k);
+          if (x < 0 || y < 0 || x >= raw.cols || y >= raw.rows) break;
+          bool hit = false;
+          for (int o = -1; o <= 1 && !hit; ++o) {
+            const int xx = horiz ? x : x + o, yy = horiz ? y + o : y;
+            hit = xx >= 0 && yy >= 0 && xx < raw.cols && yy < raw.rows && r(yy, xx);
+          }
+          if (hit) {
+            ++found;
+            break;
+          }
+        }
+      }
+      if (found >= 1) {
+        keep[size_t(i)] = 1;
+        grew = true;
+      }
+    }
+    if (!grew) break;
+  }
+  return paint();
+}
+
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
                              Report* report) {
   opt.Check();
@@ -184,24 +336,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   const double ext_px = std::max(3.0, std::min(pr.exterior_wall_px, 0.6 * s));
   const cv::Mat1b& raw = pr.raw;
   cv::Mat1f dt;
-  // Walls: ink components at least a metre long (glyphs, sign remnants and specks go).
-  cv::Mat1b walls = cv::Mat1b::zeros(raw.size());
-  {
-    cv::Mat1i wl, ws;
-    cv::Mat wc;
-    const int wn = cv::connectedComponentsWithStats(raw, wl, ws, wc, 8, CV_32S);
-    // The wall network is the largest ink structure; other pieces count when they are long
-    // (a wall between two door gaps), not when they are glyph-sized (labels, sign remnants).
-    int largest = 0;
-    for (int i = 1; i < wn; ++i)
-      if (!largest || ws(i, cv::CC_STAT_AREA) > ws(largest, cv::CC_STAT_AREA)) largest = i;
-    std::vector<uchar> keep(size_t(wn), 0);
-    for (int i = 1; i < wn; ++i)
-      keep[size_t(i)] = i == largest || std::max(ws(i, cv::CC_STAT_WIDTH), ws(i, cv::CC_STAT_HEIGHT)) >= 2.5 * s;
-    for (int y = 0; y < wl.rows; ++y)
-      for (int x = 0; x < wl.cols; ++x)
-        if (keep[size_t(wl(y, x))]) walls(y, x) = 255;
-  }
+  // Walls: the wall network and the wall pieces that continue it (see WallNetwork).
+  const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
+  const cv::Mat1b signs = SignBlobs(e.colour, pr.box, s);
+  const cv::Mat1b walls = WallNetwork(raw, signs, pr.box, s, max_gap_px);
   cv::distanceTransform(walls, dt, cv::DIST_L2, 3);
 
   // The building's interior: close the outline across exits and windows, fill.
@@ -224,15 +362,26 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
 
   // Bridging, first along the drawing's axes: a gap shorter than the limit between two wall
   // pieces on one line (a door, a sign hung over the wall) is closed.
-  const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
+  // Only runs of wall along the axis take part: closing the whole wall image along an axis
+  // would also fill the space between two parallel walls (a narrow corridor, a closet)
+  // whenever they are closer than the limit.
   cv::Mat1b bridges_h, bridges_v;  // kept apart: a door gap is a thin run along one axis
   {
+    const int run = std::max(5, int(std::lround(0.5 * s)));
+    const int max_total = max_gap_px + int(std::lround(1.5 * s));  // plus a sign hung over the wall
     cv::Mat1b h, v;
-    cv::morphologyEx(walls, h, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(max_gap_px, 1)));
-    cv::morphologyEx(walls, v, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, max_gap_px)));
-    bridges_h = h & ~walls;
-    bridges_v = v & ~walls;
+    cv::morphologyEx(walls, h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
+    cv::morphologyEx(walls, v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
+    bridges_h = BridgeAlongRows(h, signs, max_gap_px, max_total) & ~walls;
+    cv::Mat1b vt, st, bt;
+    cv::transpose(v, vt);
+    cv::transpose(signs, st);
+    cv::transpose(BridgeAlongRows(vt, st, max_gap_px, max_total), bt);
+    bridges_v = bt & ~walls;
     fp.bridges = bridges_h | bridges_v;
+    // Door candidates are the gaps beside a sign, not under it.
+    bridges_h &= ~signs;
+    bridges_v &= ~signs;
   }
   // Then skeleton end points prolonged across what remains.
   cv::Mat1b skel;
@@ -322,9 +471,15 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // the free space so that the staircase is one space.
   cv::Mat1b stair_free = cv::Mat1b::zeros(walls.size());
   {
+    // Candidate flights: ink closed across gaps a little wider than a tread.
+    const int kt = std::max(3, int(std::lround(0.45 * s)));
+    cv::Mat1b flights_h, flights_v;
+    cv::morphologyEx(walls, flights_h, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kt, 1)));
+    cv::morphologyEx(walls, flights_v, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, kt)));
+    const cv::Mat1b flights = (flights_h | flights_v) & ~walls;
     cv::Mat1i bl, bs;
     cv::Mat bc;
-    const int bn = cv::connectedComponentsWithStats(fp.bridges, bl, bs, bc, 8, CV_32S);
+    const int bn = cv::connectedComponentsWithStats(flights, bl, bs, bc, 8, CV_32S);
     cv::Mat1b thick_walls;
     cv::morphologyEx(walls, thick_walls, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
     for (int i = 1; i < bn; ++i) {
@@ -456,6 +611,25 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   if (report && courtyards)
     report->Add(Code::kPlanCourtyard, Severity::kInfo, "spaces", "", std::to_string(courtyards) + " courtyard(s)");
 
+  // Developer aid (docs/plan.md): INDOORKIT_DEBUG_DIR=DIR writes the stage masks as PNG.
+  if (const char* dd = std::getenv("INDOORKIT_DEBUG_DIR")) {
+    const std::string d(dd);
+    cv::imwrite(d + "/walls.png", walls);
+    cv::imwrite(d + "/bridges.png", fp.bridges);
+    cv::imwrite(d + "/signs.png", signs);
+    cv::imwrite(d + "/dark.png", e.dark);
+    cv::imwrite(d + "/colour.png", e.colour);
+    cv::imwrite(d + "/raw.png", raw);
+    cv::imwrite(d + "/balanced.png", e.balanced);
+    cv::Mat3b lab(sl.size(), cv::Vec3b(0, 0, 0));
+    for (int y = 0; y < sl.rows; ++y)
+      for (int x = 0; x < sl.cols; ++x)
+        if (sl(y, x) > 0 && space_of[size_t(sl(y, x))] >= 0) {
+          const unsigned h = unsigned(space_of[size_t(sl(y, x))] + 1) * 2654435761u;
+          lab(y, x) = cv::Vec3b(uchar(h >> 8), uchar(h >> 16), uchar(h >> 24));
+        }
+    cv::imwrite(d + "/spaces.png", lab);
+  }
   // Doors: the bridged gaps between two spaces; exits where a gap to the outside carries an
   // escape route (green) across it.
   {
