@@ -1,7 +1,7 @@
 # indoorkit::plans — evacuation-plan photo to a georeferenced coarse model (issue 3).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ximgproc)
 indoorkit_add_library(NAME plans
-  SOURCES src/sheet.cc src/floorplan.cc src/match.cc src/text_reader.cc src/ocr.cc src/scalebar.cc src/pipeline.cc
+  SOURCES src/sheet.cc src/floorplan.cc src/match.cc src/text_reader.cc src/ocr.cc src/scalebar.cc src/north.cc src/pipeline.cc
   HEADERS indoorkit/plans/plan.h
   PUBLIC_DEPS indoorkit::navmodel
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_ximgproc nlohmann_json::nlohmann_json)

@@ -83,6 +83,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanOcrRead, "PLAN_OCR_READ", "how many room numbers were read"},
     {Code::kPlanScaleBar, "PLAN_SCALE_BAR", "a graphic scale bar was read and gives the plan's scale"},
     {Code::kPlanSpaceRepaired, "PLAN_SPACE_REPAIRED", "a space outline that touched itself was reduced to its largest simple loop"},
+    {Code::kPlanNorthArrow, "PLAN_NORTH_ARROW", "a north arrow was read; it decides between footprint orientations that fit equally well"},
     {Code::kExportNotGeoreferenced, "EXPORT_NOT_GEOREFERENCED", "the model has no georeference: coordinates are written in the local frame, without a CRS"},
     {Code::kExportSpaceSkipped, "EXPORT_SPACE_SKIPPED", "a space whose polygon collapses at the written precision was left out of the export"},
     {Code::kExportOpeningSkipped, "EXPORT_OPENING_SKIPPED", "an opening that fits no wall face of its spaces was left out of the export"},

@@ -658,7 +658,9 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       const bool under_sign = cv::countNonZero(e.colour(gap_box)) > 0.3 * gap_box.area();
       const cv::Point2d n = w >= h ? cv::Point2d(0, 1) : cv::Point2d(1, 0);  // across the wall
       int a = -1, b = -1;
-      for (double off = th / 2 + 2; off < th / 2 + 0.4 * s && (a == -1 || b == -1); off += 1) {
+      // A door drawn with its leaf and swing arc closes a quarter-circle cell off the room
+      // (too small to be a space): look across it, up to a little more than the door's width.
+      for (double off = th / 2 + 2; off < th / 2 + std::max(0.4 * s, 1.2 * len) && (a == -1 || b == -1); off += 1) {
         if (a == -1) a = space_at(c + n * off);
         if (b == -1) b = space_at(c - n * off);
       }

@@ -103,7 +103,7 @@ Ring ApplyRing(const Ring& r, double scale, double angle, const Vec2& t) {
 }  // namespace
 
 Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<std::vector<cv::Point>>& holes,
-                     double px_per_m_estimate,
+                     double px_per_m_estimate, const NorthArrow& north,
                      const std::vector<const OsmBuilding*>& candidates, const GeorefOptions& opt, Report* report) {
   opt.Check();
   Match best;
@@ -200,7 +200,16 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
       const double px_per_m = 1.0 / scale;
       const double lr = std::log(px_per_m / std::max(1e-9, px_per_m_estimate));
       const double prior = std::exp(-0.5 * lr * lr / (opt.scale_prior_sigma * opt.scale_prior_sigma));
-      const double score = iou * (1 - opt.scale_prior_weight + opt.scale_prior_weight * prior);
+      // The north arrow breaks the ties of symmetric footprints: an orientation that turns the
+      // plan's north more than 30 degrees away from the local +y loses 15 % of its score (a
+      // tie-breaker, not a veto: an asymmetric outline that fits only one way keeps it).
+      double north_factor = 1;
+      if (north.found) {
+        const double c3 = std::cos(angle), s3 = std::sin(angle);
+        const Vec2 nl(c3 * north.north.x - s3 * -north.north.y, s3 * north.north.x + c3 * -north.north.y);
+        if (nl.y() / std::max(1e-12, nl.norm()) < std::cos(30 * M_PI / 180)) north_factor = 0.85;
+      }
+      const double score = iou * (1 - opt.scale_prior_weight + opt.scale_prior_weight * prior) * north_factor;
       if (score > local_best) {
         local_best = score;
         m.building = b;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <cmath>
 
 #include "indoorkit/navmodel/error.h"
@@ -88,6 +89,13 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   plans::Match match;
   const double px_per_m_bar = plans::FindScaleBar(en, region, rep);
   lap("scalebar");
+  const plans::NorthArrow north = plans::FindNorthArrow(en, region);
+  if (north.found)
+    rep->Add(Code::kPlanNorthArrow, Severity::kInfo, "georeference", "",
+             "north arrow at (" + FormatFixed(north.centre.x, 0) + ", " + FormatFixed(north.centre.y, 0) + ") px points " +
+                 FormatFixed(std::fmod(std::atan2(north.north.x, -north.north.y) * 180 / M_PI + 360, 360), 1) +
+                 " degrees clockwise from the sheet's up");
+  lap("north");
   if (!candidates.empty()) {
     GeorefOptions go = opt.georef;
     double prior = region.px_per_m_estimate;
@@ -97,7 +105,15 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
       go.scale_prior_sigma = std::min(go.scale_prior_sigma, 0.1);
       go.scale_prior_weight = std::max(go.scale_prior_weight, 0.8);
     }
-    match = plans::MatchFootprint(region.outline, region.holes, prior, candidates, go, rep);
+    match = plans::MatchFootprint(region.outline, region.holes, prior, north, candidates, go, rep);
+    if (const char* dd = std::getenv("INDOORKIT_DEBUG_DIR")) {
+      std::ofstream f(std::string(dd) + "/outline.txt");
+      f.precision(10);
+      f << match.local_from_px.scale << " " << match.local_from_px.angle << " " << match.local_from_px.t.x() << " " << match.local_from_px.t.y() << "\n";
+      for (const auto& p : region.outline) f << p.x << " " << p.y << "\n";
+      f << "Q\n";
+      for (const auto& q : match.footprint_local.outer) f << q.x() << " " << q.y() << "\n";
+    }
   }
   lap("georeference");
   double px_per_m = 0;
@@ -119,7 +135,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
       GeorefOptions go = opt.georef;
       go.scale_prior_sigma = 0.1;
       go.scale_prior_weight = std::max(go.scale_prior_weight, 0.8);
-      plans::Match again = plans::MatchFootprint(region.outline, region.holes, s_treads, candidates, go, rep);
+      plans::Match again = plans::MatchFootprint(region.outline, region.holes, s_treads, north, candidates, go, rep);
       if (again.building && again.building != match.building) {
         rep->Add(Code::kPlanRunnerUp, Severity::kInfo, "georeference", again.building->Key(),
                  "re-matched with the stair-tread scale (" + FormatFixed(s_treads, 1) + " px/m): " +

@@ -133,21 +133,29 @@ double RectangleAspect(const std::vector<cv::Point2d>& q, const cv::Point2d& pp,
   const double k3 = m1.cross(m4).dot(m2) / m3.cross(m4).dot(m2);
   const cv::Vec3d n2 = k2 * m2 - m1, n3 = k3 * m3 - m1;
   const double f2 = -(n2[0] * n3[0] + n2[1] * n3[1]) / (n2[2] * n3[2]);
-  const double side_ratio = std::hypot(q[1].x - q[0].x, q[1].y - q[0].y) / std::hypot(q[3].x - q[0].x, q[3].y - q[0].y);
-  if (!(f2 > 0) || std::abs(n2[2] * n3[2]) < 1e-12) {
-    *focal = 0;
-    return side_ratio;
-  }
-  const double f = std::sqrt(f2);
-  const double a2 = (n2[0] * n2[0] + n2[1] * n2[1]) / f2 + n2[2] * n2[2];
-  const double a3 = (n3[0] * n3[0] + n3[1] * n3[1]) / f2 + n3[2] * n3[2];
-  const double aspect = std::sqrt(a2 / a3);
-  // An unstable focal (nearly fronto-parallel view) is not worth trusting.
+  // With the focal length: the rectangle's true aspect. Near a fronto-parallel view, or with
+  // the sheet tilted about one axis only, the focal is not observable; the side lengths alone
+  // would keep the foreshortening (10 % at a 25 degree tilt), so a typical phone focal length
+  // (0.9 x the long side, a 58 degree field of view) stands in for it.
+  auto aspect_for = [&](double ff2) {
+    const double a2 = (n2[0] * n2[0] + n2[1] * n2[1]) / ff2 + n2[2] * n2[2];
+    const double a3 = (n3[0] * n3[0] + n3[1] * n3[1]) / ff2 + n3[2] * n3[2];
+    return std::sqrt(a2 / a3);
+  };
   const double diag = 2 * std::hypot(pp.x, pp.y);
-  if (f < 0.2 * diag || f > 8 * diag || !std::isfinite(aspect)) {
+  const double f_typical = 0.9 * 2 * std::max(pp.x, pp.y);
+  const double side_ratio = (std::hypot(q[1].x - q[0].x, q[1].y - q[0].y) + std::hypot(q[2].x - q[3].x, q[2].y - q[3].y)) /
+                            (std::hypot(q[3].x - q[0].x, q[3].y - q[0].y) + std::hypot(q[2].x - q[1].x, q[2].y - q[1].y));
+  auto fallback = [&]() {
     *focal = 0;
-    return side_ratio;
-  }
+    const double a = aspect_for(f_typical * f_typical);
+    return std::isfinite(a) && a > 0.3 && a < 3.5 ? a : side_ratio;
+  };
+  if (!(f2 > 0) || std::abs(n2[2] * n3[2]) < 1e-12) return fallback();
+  const double f = std::sqrt(f2);
+  const double aspect = aspect_for(f2);
+  // An unstable focal (nearly fronto-parallel view) is not worth trusting.
+  if (f < 0.2 * diag || f > 8 * diag || !std::isfinite(aspect)) return fallback();
   *focal = f;
   return aspect;
 }

@@ -98,6 +98,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& region, double
 /// Pixels per metre from a graphic scale bar with a "N m" label outside the drawing; 0 if none.
 double FindScaleBar(const Enhanced& e, const PlanRegion& region, Report* report);
 
+/// The north arrow beside the plan: a ring with a needle and an "N" beyond its north end.
+struct NorthArrow {
+  bool found = false;
+  cv::Point2d centre;
+  cv::Point2d north;  // unit vector on the sheet (pixels, y down)
+};
+NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& region);
+
 /// Room numbers read with Tesseract, one per space ("" where none was read).
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& region, const FloorPlanPx& fp,
                                          double px_per_m, Report* report);
@@ -122,7 +130,7 @@ struct Match {
 /// Best similarity of the plan outline onto the candidate buildings. Returns no building when
 /// none reaches options.min_iou.
 Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<std::vector<cv::Point>>& holes,
-                     double px_per_m_estimate,
+                     double px_per_m_estimate, const NorthArrow& north,
                      const std::vector<const OsmBuilding*>& candidates, const GeorefOptions& opt,
                      Report* report);
 

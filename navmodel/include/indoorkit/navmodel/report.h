@@ -83,6 +83,7 @@ enum class Code : int {
   kPlanOcrRead = 1412,
   kPlanScaleBar = 1413,
   kPlanSpaceRepaired = 1414,
+  kPlanNorthArrow = 1415,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
