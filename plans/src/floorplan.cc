@@ -90,7 +90,7 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   // coloured fills give no dip and no response.
   cv::Mat1b lines = cv::Mat1b::zeros(e.gray.size());
   {
-    const int along = 9, across = 9;
+    const int along = 13, across = 9;
     for (int axis = 0; axis < 2; ++axis) {
       cv::Mat1b sm, cl;
       cv::blur(e.gray, sm, axis == 0 ? cv::Size(along, 1) : cv::Size(1, along));

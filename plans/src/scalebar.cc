@@ -15,7 +15,8 @@ namespace indoorkit::plans {
 double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
   cv::Mat1b outside;
   cv::dilate(pr.region, outside, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 15)));
-  cv::Mat1b ink = e.dark & ~outside;
+  // Solid dark ink only: the faint-line response would join the bar to its ticks and labels.
+  cv::Mat1b ink = (e.gray < 0.6 * 255) & ~outside;
   cv::Mat1i l, st;
   cv::Mat c;
   const int n = cv::connectedComponentsWithStats(ink, l, st, c, 8, CV_32S);

@@ -206,6 +206,12 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
     std::vector<cv::Point> q;
     cv::approxPolyDP(hull, q, 0.02 * cv::arcLength(hull, true), true);
     if (q.size() != 4 || !cv::isContourConvex(q)) continue;
+    // A quad with two corners on the image border is the photo's own crop of a wall or a
+    // backdrop, not a sheet.
+    int on_border = 0;
+    for (const auto& p : q)
+      on_border += p.x <= 3 || p.y <= 3 || p.x >= small.cols - 4 || p.y >= small.rows - 4;
+    if (on_border >= 2) continue;
     // The contour must follow the quad's sides (not a blob whose hull happens to be a quad).
     double on = 0;
     for (const auto& p : c) on += std::abs(cv::pointPolygonTest(q, p, true)) < 4.0;
