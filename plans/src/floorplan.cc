@@ -101,9 +101,11 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
     // of a label into a bar, but the paper between them does not dip.
     lines &= blackhat > 0.4 * opt.line_dip * 255;
   }
-  e.dark = ((e.gray < opt.dark_threshold * 255) | (blackhat > 40) | lines) & ~colour_core & ~rim;
+  const cv::Mat1b strong = (e.gray < opt.dark_threshold * 255) | (blackhat > 40);
+  e.dark = (strong | lines) & ~colour_core & ~rim;
   cv::morphologyEx(e.dark, e.dark, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   e.dark &= ~colour_core & ~rim;
+  e.faint = e.dark & ~strong;
   return e;
 }
 
@@ -369,19 +371,27 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   {
     const int run = std::max(5, int(std::lround(0.5 * s)));
     const int max_total = max_gap_px + int(std::lround(1.5 * s));  // plus a sign hung over the wall
-    cv::Mat1b h, v;
-    cv::morphologyEx(walls, h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
-    cv::morphologyEx(walls, v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
-    bridges_h = BridgeAlongRows(h, signs, max_gap_px, max_total) & ~walls;
-    cv::Mat1b vt, st, bt;
-    cv::transpose(v, vt);
+    // Runs of solid wall: a door drawn only faintly across its opening (an outline, a
+    // threshold line) is a gap between them too.
+    const cv::Mat1b solid_walls = walls & ~e.faint;
+    cv::Mat1b st;
     cv::transpose(signs, st);
-    cv::transpose(BridgeAlongRows(vt, st, max_gap_px, max_total), bt);
-    bridges_v = bt & ~walls;
-    fp.bridges = bridges_h | bridges_v;
-    // Door candidates are the gaps beside a sign, not under it.
-    bridges_h &= ~signs;
-    bridges_v &= ~signs;
+    auto bridge = [&](const cv::Mat1b& w, cv::Mat1b* bh, cv::Mat1b* bv) {
+      cv::Mat1b h, v, vt, bt;
+      cv::morphologyEx(w, h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
+      cv::morphologyEx(w, v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
+      *bh = BridgeAlongRows(h, signs, max_gap_px, max_total);
+      cv::transpose(v, vt);
+      cv::transpose(BridgeAlongRows(vt, st, max_gap_px, max_total), *bv);
+    };
+    cv::Mat1b all_h, all_v;
+    bridge(walls, &all_h, &all_v);
+    fp.bridges = (all_h | all_v) & ~walls;
+    // Door candidates: the gaps (and faint strokes) between solid runs, beside a sign, not
+    // under it.
+    bridge(solid_walls, &bridges_h, &bridges_v);
+    bridges_h &= ~solid_walls & ~signs;
+    bridges_v &= ~solid_walls & ~signs;
   }
   // Then skeleton end points prolonged across what remains.
   cv::Mat1b skel;
@@ -564,7 +574,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     double thick_px = 0, ring_n = 0;
     for (int y = 0; y < ring.rows; ++y)
       for (int x = 0; x < ring.cols; ++x)
-        if (ring(y, x) && walls(pad.y + y, pad.x + x)) {
+        if (ring(y, x) && walls(pad.y + y, pad.x + x) && !e.faint(pad.y + y, pad.x + x)) {  // windows: faint
           ring_n += 1;
           thick_px += thick(pad.y + y, pad.x + x) * 2 > 0.7 * ext_px;
         }

@@ -2,10 +2,11 @@
 // that is symmetric (a rectangle, a ring, a courtyard block) matches its OSM outline equally
 // well turned by 180 (or 90) degrees; the north arrow tells which way the plan is drawn.
 //
-// What is looked for, outside the plan drawing: a ring (a thin circle) with a needle inside it,
-// and a single glyph (the "N") just beyond one end of the needle. The needle's axis is the
-// principal axis of the ink inside the ring; the end with the glyph is north. Without a glyph
-// the arrow is not used: the filled half of a needle is drawn either way by different makers.
+// What is looked for, outside the plan drawing: a ring (a circle found by the Hough transform,
+// inked all round) with a needle inside it, and a glyph (the "N") just beyond one end of the
+// needle: the ink outside the ring lies in one direction. The needle's axis is the principal
+// axis of the ink inside the ring; the end towards the glyph is north. Without a glyph the
+// arrow is not used: the filled half of a needle is drawn either way by different makers.
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -19,83 +20,95 @@ NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& pr) {
   cv::Mat1b near_plan;
   cv::dilate(pr.region, near_plan, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(9, 9)));
   const cv::Mat1b ink = e.dark & ~near_plan;
-  cv::Mat1i l, st;
-  cv::Mat cen;
-  const int n = cv::connectedComponentsWithStats(ink, l, st, cen, 8, CV_32S);
   const int long_side = std::max(ink.cols, ink.rows);
+  // Rings by the Hough transform at half resolution: the needle's tip and the N often touch
+  // the ring, so a ring is not a component of its own.
+  cv::Mat1b half;
+  cv::resize(ink, half, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+  cv::GaussianBlur(half, half, cv::Size(5, 5), 1.2);
+  std::vector<cv::Vec3f> circles;
+  cv::HoughCircles(half, circles, cv::HOUGH_GRADIENT, 1, 0.02 * long_side, 100, 30, int(0.004 * long_side),
+                   int(0.04 * long_side));
   double best_score = 0;
-  for (int i = 1; i < n; ++i) {
-    const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
-    if (w < 0.012 * long_side || w > 0.12 * long_side || std::abs(w - h) > 0.12 * std::max(w, h)) continue;
-    const cv::Rect box(st(i, cv::CC_STAT_LEFT), st(i, cv::CC_STAT_TOP), w, h);
-    // A ring: its outer contour is a circle, and most of the disc inside is paper.
-    const cv::Mat1b m = l(box) == i;
-    std::vector<std::vector<cv::Point>> cs;
-    cv::findContours(m.clone(), cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-    if (cs.empty()) continue;
-    size_t outer = 0;
-    for (size_t k = 1; k < cs.size(); ++k)
-      if (cv::contourArea(cs[k]) > cv::contourArea(cs[outer])) outer = k;
-    const double area = cv::contourArea(cs[outer]), per = cv::arcLength(cs[outer], true);
-    if (per <= 0 || 4 * M_PI * area / (per * per) < 0.8) continue;
-    const double r = 0.25 * (w + h);
-    const cv::Point2d c(box.x + w / 2.0, box.y + h / 2.0);
-    // The ring's own pixels lie within a few pixels of radius r.
-    double ring = 0, total = 0;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        if (m(y, x)) {
-          total += 1;
-          ring += std::abs(std::hypot(box.x + x + 0.5 - c.x, box.y + y + 0.5 - c.y) - r) < std::max(3.0, 0.08 * r);
-        }
-    if (total <= 0 || ring / total < 0.3 || total > 0.6 * area) continue;
-    // The needle: ink well inside the ring (its own component or touching the ring).
-    double m00 = 0, m10 = 0, m01 = 0;
-    std::vector<cv::Point2d> pts;
-    const cv::Rect in = box & cv::Rect(0, 0, ink.cols, ink.rows);
-    for (int y = in.y; y < in.br().y; ++y)
-      for (int x = in.x; x < in.br().x; ++x)
-        if (ink(y, x) && std::hypot(x + 0.5 - c.x, y + 0.5 - c.y) < 0.8 * r) {
-          pts.emplace_back(x + 0.5, y + 0.5);
+  auto at = [&](double x, double y) {
+    const int xi = int(std::lround(x)), yi = int(std::lround(y));
+    return xi >= 0 && yi >= 0 && xi < ink.cols && yi < ink.rows && ink(yi, xi);
+  };
+  for (const auto& hc : circles) {
+    const cv::Point2d c(2.0 * hc[0], 2.0 * hc[1]);
+    // The Hough radius is coarse: the ring is the peak of the radial ink profile, its outer
+    // edge where the profile falls below half the peak.
+    double r = 2.0 * hc[2], r_out = r;
+    {
+      std::vector<double> prof(size_t(2 * r) + 2, 0.0);
+      for (int k = 0; k < 360; ++k) {
+        const double a = 2 * M_PI * k / 360;
+        for (size_t d = size_t(0.6 * r); d < prof.size(); ++d) prof[d] += at(c.x + d * std::cos(a), c.y + d * std::sin(a));
+      }
+      size_t peak = size_t(0.6 * r);
+      for (size_t d = peak; d < size_t(1.5 * r) && d < prof.size(); ++d)
+        if (prof[d] > prof[peak]) peak = d;
+      size_t out = peak;
+      while (out + 1 < prof.size() && prof[out + 1] > 0.5 * prof[peak]) ++out;
+      r = double(peak);
+      r_out = double(out) + 1;
+    }
+    // The ring: ink all round the circle.
+    int on = 0;
+    const int samples = 180;
+    for (int k = 0; k < samples; ++k) {
+      const double a = 2 * M_PI * k / samples;
+      bool hit = false;
+      for (double dr = -2; dr <= 2 && !hit; dr += 1) hit = at(c.x + (r + dr) * std::cos(a), c.y + (r + dr) * std::sin(a));
+      on += hit;
+    }
+    const double coverage = double(on) / samples;
+    if (coverage < 0.85) continue;
+    // The needle: the ink well inside the ring, elongated.
+    const cv::Rect box = cv::Rect(int(c.x - 2 * r), int(c.y - 2 * r), int(4 * r) + 1, int(4 * r) + 1) & cv::Rect(0, 0, ink.cols, ink.rows);
+    double m00 = 0, sx = 0, sy = 0;
+    std::vector<cv::Point2d> needle;
+    double gx = 0, gy = 0, gn = 0;  // beyond the ring: the N
+    for (int y = box.y; y < box.br().y; ++y)
+      for (int x = box.x; x < box.br().x; ++x) {
+        if (!ink(y, x)) continue;
+        const double dx = x + 0.5 - c.x, dy = y + 0.5 - c.y, d = std::hypot(dx, dy);
+        if (d < 0.8 * r) {
+          needle.emplace_back(x + 0.5, y + 0.5);
           m00 += 1;
-          m10 += x + 0.5;
-          m01 += y + 0.5;
+          sx += x + 0.5;
+          sy += y + 0.5;
+        } else if (d > r_out + 2 && d < 2.0 * r) {
+          gx += dx / d;
+          gy += dy / d;
+          gn += 1;
         }
-    if (m00 < 0.02 * M_PI * r * r) continue;
-    const cv::Point2d g(m10 / m00, m01 / m00);
+      }
+    if (m00 < 0.02 * M_PI * r * r || gn < 0.01 * M_PI * r * r) continue;
+    const cv::Point2d g(sx / m00, sy / m00);
     double sxx = 0, syy = 0, sxy = 0;
-    for (const auto& p : pts) {
+    for (const auto& p : needle) {
       sxx += (p.x - g.x) * (p.x - g.x);
       syy += (p.y - g.y) * (p.y - g.y);
       sxy += (p.x - g.x) * (p.y - g.y);
     }
     const double theta = 0.5 * std::atan2(2 * sxy, sxx - syy);
-    const double l1 = 0.5 * (sxx + syy) + std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
-    const double l2 = 0.5 * (sxx + syy) - std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+    const double root = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+    const double l1 = 0.5 * (sxx + syy) + root, l2 = 0.5 * (sxx + syy) - root;
     if (l2 > 0 && l1 / l2 < 2.5) continue;  // no elongated needle
     const cv::Point2d axis(std::cos(theta), std::sin(theta));
-    // The "N": a glyph-sized component just beyond one end of the needle.
-    int sense = 0, glyphs = 0;
-    for (int j = 1; j < n; ++j) {
-      if (j == i) continue;
-      const int gw = st(j, cv::CC_STAT_WIDTH), gh = st(j, cv::CC_STAT_HEIGHT);
-      if (std::max(gw, gh) > 0.9 * r || std::max(gw, gh) < 0.12 * r) continue;
-      const cv::Point2d q(cen.at<double>(j, 0), cen.at<double>(j, 1));
-      const cv::Point2d d = q - c;
-      const double dist = std::hypot(d.x, d.y);
-      if (dist < 1.0 * r || dist > 1.9 * r) continue;
-      const double along = (d.x * axis.x + d.y * axis.y) / dist;
-      if (std::abs(along) < std::cos(20 * M_PI / 180)) continue;
-      ++glyphs;
-      sense = along > 0 ? 1 : -1;
-    }
-    if (glyphs != 1) continue;
-    const double score = m00 * ring / total;
+    // The N: the ink just beyond the ring lies in one direction, along the needle.
+    const double rl = std::hypot(gx, gy);
+    if (rl < 0.85 * gn) continue;
+    const cv::Point2d dir(gx / rl, gy / rl);
+    const double along = dir.x * axis.x + dir.y * axis.y;
+    if (std::abs(along) < std::cos(25 * M_PI / 180)) continue;
+    const double score = coverage * m00;
     if (score > best_score) {
       best_score = score;
       best.found = true;
       best.centre = c;
-      best.north = axis * double(sense);
+      best.north = axis * (along > 0 ? 1.0 : -1.0);
     }
   }
   return best;

@@ -33,6 +33,7 @@ struct Enhanced {
   cv::Mat3b balanced;  // white-balanced colour
   cv::Mat1b gray;      // flat-fielded brightness, paper ~ 255
   cv::Mat1b dark;      // ink (not signal colour)
+  cv::Mat1b faint;     // the part of it that is only a faint line (a hairline, a door drawn faintly)
   cv::Mat1b colour;    // signal colours (green, red, blue, yellow)
 };
 
