@@ -304,7 +304,8 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
       res.centroid_error_m =
           (Centroid(truth.footprint) - Centroid(poly_to_truth(pred_in.footprint))).norm();
     // Rotation: weighted 2D Kabsch on matched space centroids when they spread enough,
-    // otherwise the footprints' dominant wall axes (modulo 90 degrees).
+    // otherwise the footprints' dominant wall axes (modulo 90 degrees). Centroid error: the
+    // area-weighted mean offset of those matched spaces, else the footprints' centroids.
     double wsum = 0;
     Vec2 ct(0, 0), cp(0, 0);
     for (size_t i = 0; i < centroid_pairs.size(); ++i) {
@@ -323,8 +324,12 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
         sxy += pair_weights[i] * (a.x() * b.y() - a.y() * b.x());
         spread = std::max(spread, a.norm());
       }
-      if (centroid_pairs.size() >= 3 && spread > 2.0)
+      if (centroid_pairs.size() >= 3 && spread > 2.0) {
         res.rotation_error_deg = std::abs(std::atan2(sxy, sxx)) * 180.0 / M_PI;
+        // Where the plan's own content lies: the mean offset of the matched spaces. A
+        // predicted footprint copied from OSM would only measure OSM's digitising.
+        res.centroid_error_m = (ct - cp).norm();
+      }
     }
     if (std::isnan(res.rotation_error_deg) && !truth.footprint.outer.empty() &&
         !pred_in.footprint.outer.empty()) {

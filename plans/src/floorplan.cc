@@ -439,9 +439,11 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       cv::Point2d d(x - p.x, y - p.y);
       d /= std::hypot(d.x, d.y);
       // Only along the plan's axes (rectilinear drawings).
-      const double ang = std::fmod(std::abs(std::atan2(d.y, d.x)) * 180 / M_PI, 90.0);
-      if (ang > 12 && ang < 78) continue;
-      if (ang <= 12) d = cv::Point2d(d.x > 0 ? 1 : -1, 0); else d = cv::Point2d(0, d.y > 0 ? 1 : -1);
+      // (|heading| in [0, 180]: 0 or 180 along x, 90 along y.)
+      const double ang = std::abs(std::atan2(d.y, d.x)) * 180 / M_PI;
+      const bool along_x = ang <= 12 || ang >= 168, along_y = std::abs(ang - 90) <= 12;
+      if (!along_x && !along_y) continue;
+      if (along_x) d = cv::Point2d(d.x > 0 ? 1 : -1, 0); else d = cv::Point2d(0, d.y > 0 ? 1 : -1);
       // March: leave the own wall, then find the next wall within the gap.
       cv::Point2d q(x, y);
       int i = 0;
@@ -466,7 +468,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
           break;
         }
       }
-      if (!hit || gap < 2) continue;
+      if (!hit) continue;  // a one-pixel gap too (a faint partition stopping short of a wall)
       const int th = std::max(2, int(std::lround(2 * dt(y, x))));
       cv::line(fp.bridges, cv::Point(x, y), end, 255, th);
       ++bridged;
@@ -557,6 +559,11 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // Local wall thickness, to tell courtyards (all exterior walls around) from rooms.
   cv::Mat1f thick;
   cv::dilate(dt, thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(int(ext_px) | 1, int(ext_px) | 1)));
+  // Windows are faint strokes inside an exterior wall's band: they do not make a wall thin.
+  // A faint partition leaves the band and counts as the thin wall it is.
+  cv::Mat1b exterior_band;
+  cv::dilate(dt > 0.35 * ext_px, exterior_band,
+             cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * int(ext_px) + 5, 2 * int(ext_px) + 5)));
   int dropped = 0, courtyards = 0;
   std::vector<int> space_of(size_t(n), -1);
   for (int i = 1; i < n; ++i) {
@@ -574,7 +581,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     double thick_px = 0, ring_n = 0;
     for (int y = 0; y < ring.rows; ++y)
       for (int x = 0; x < ring.cols; ++x)
-        if (ring(y, x) && walls(pad.y + y, pad.x + x) && !e.faint(pad.y + y, pad.x + x)) {  // windows: faint
+        if (ring(y, x) && walls(pad.y + y, pad.x + x) &&
+            !(e.faint(pad.y + y, pad.x + x) && exterior_band(pad.y + y, pad.x + x))) {
           ring_n += 1;
           thick_px += thick(pad.y + y, pad.x + x) * 2 > 0.7 * ext_px;
         }

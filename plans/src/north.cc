@@ -35,7 +35,31 @@ NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& pr) {
     return xi >= 0 && yi >= 0 && xi < ink.cols && yi < ink.rows && ink(yi, xi);
   };
   for (const auto& hc : circles) {
-    const cv::Point2d c(2.0 * hc[0], 2.0 * hc[1]);
+    cv::Point2d c(2.0 * hc[0], 2.0 * hc[1]);
+    // The Hough centre is coarse (an N touching the ring pulls it): refit the circle to the
+    // ink near it (Kasa's algebraic fit), twice.
+    for (int it = 0; it < 2; ++it) {
+      const double r0 = 2.0 * hc[2];
+      double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, sxz = 0, syz = 0, sz = 0, nn = 0;
+      const cv::Rect win = cv::Rect(int(c.x - 1.3 * r0), int(c.y - 1.3 * r0), int(2.6 * r0) + 1, int(2.6 * r0) + 1) &
+                           cv::Rect(0, 0, ink.cols, ink.rows);
+      for (int y = win.y; y < win.br().y; ++y)
+        for (int x = win.x; x < win.br().x; ++x) {
+          if (!ink(y, x)) continue;
+          const double d = std::hypot(x - c.x, y - c.y);
+          if (std::abs(d - r0) > 0.15 * r0) continue;
+          const double z = double(x) * x + double(y) * y;
+          sx += x; sy += y; sxx += double(x) * x; syy += double(y) * y; sxy += double(x) * y;
+          sxz += x * z; syz += y * z; sz += z; nn += 1;
+        }
+      if (nn < 20) break;
+      // Least squares for x^2 + y^2 + D x + E y + F = 0.
+      const cv::Matx33d A(sxx, sxy, sx, sxy, syy, sy, sx, sy, nn);
+      const cv::Vec3d b(-sxz, -syz, -sz);
+      cv::Vec3d sol;
+      if (!cv::solve(A, b, sol, cv::DECOMP_SVD)) break;
+      c = cv::Point2d(-sol[0] / 2, -sol[1] / 2);
+    }
     // The Hough radius is coarse: the ring is the peak of the radial ink profile, its outer
     // edge where the profile falls below half the peak.
     double r = 2.0 * hc[2], r_out = r;

@@ -30,7 +30,8 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   TextLineReader reader("0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
   int too_small = 0;
   bool warned = false;
-  const cv::Mat1b glyphs_all = e.dark & fp.inside & ~fp.walls & ~fp.bridges;
+  // Solid ink: the faint-line response would blur glyphs into taller blobs.
+  const cv::Mat1b glyphs_all = e.dark & ~e.faint & fp.inside & ~fp.walls & ~fp.bridges;
   int read = 0;
   for (size_t i = 0; i < fp.spaces.size(); ++i) {
     const auto& sp = fp.spaces[i];

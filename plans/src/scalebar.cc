@@ -16,7 +16,7 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
   cv::Mat1b outside;
   cv::dilate(pr.region, outside, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 15)));
   // Solid dark ink only: the faint-line response would join the bar to its ticks and labels.
-  cv::Mat1b ink = (e.gray < 0.6 * 255) & ~outside;
+  cv::Mat1b ink = (e.gray < 0.6 * 255) & ~e.colour & ~outside;
   cv::Mat1i l, st;
   cv::Mat c;
   const int n = cv::connectedComponentsWithStats(ink, l, st, c, 8, CV_32S);
@@ -31,6 +31,12 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
     bars.push_back({b});
   }
   if (bars.empty()) return 0;
+  // Reading costs tens of milliseconds a strip: the eight most bar-like (longest for their
+  // height) are read.
+  std::stable_sort(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) {
+    return double(a.box.width) / a.box.height > double(b.box.width) / b.box.height;
+  });
+  if (bars.size() > 8) bars.resize(8);
   TextLineReader reader("0123456789m ");
   if (!reader.Start()) return 0;
   double best = 0;

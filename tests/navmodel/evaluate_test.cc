@@ -47,6 +47,17 @@ TEST(Evaluate, TruthAgainstItselfIsPerfect) {
   EXPECT_EQ(r.doors.precision, 1.0);
 }
 
+TEST(Evaluate, CentroidErrorIsWhereTheSpacesAreNotWhereTheFootprintIs) {
+  // A plan model copies its footprint from OSM: a right footprint with misplaced rooms must
+  // still show the rooms' offset.
+  const Building t = test::TwoRoomBuilding();
+  Building p = Shifted(t, {0.4, 0.0});
+  p.footprint = t.footprint;
+  const EvalResult r = Evaluate(t, p);
+  EXPECT_EQ(r.spaces.matched, 6);
+  EXPECT_NEAR(r.centroid_error_m, 0.4, 1e-6);
+}
+
 TEST(Evaluate, OneMetreShiftShowsAsOneMetre) {
   const Building t = test::TwoRoomBuilding();
   const EvalResult r = Evaluate(t, Shifted(t, {1.0, 0.0}));

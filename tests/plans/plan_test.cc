@@ -117,6 +117,139 @@ TEST(PlanStages, RoomNumbersAreReadIntoTheirRooms) {
   EXPECT_EQ(sorted, (std::vector<std::string>{"2.041", "E17"}));
 }
 
+// A compass rose as plans draw it: a ring, a kite needle (north half filled), an N beyond the
+// north tip that touches the ring.
+void DrawCompass(cv::Mat3b& img, cv::Point2d c, double north_deg, bool letter = true) {
+  const double a = north_deg * M_PI / 180;
+  const cv::Point2d n(std::sin(a), -std::cos(a)), v(-n.y, n.x);
+  const cv::Scalar k(20, 20, 20);
+  cv::circle(img, c, 60, k, 3, cv::LINE_AA);
+  std::vector<cv::Point> kite = {c + n * 55, c + v * 18, c - n * 40, c - v * 18};
+  cv::fillConvexPoly(img, std::vector<cv::Point>{kite[0], kite[1], kite[2]}, k, cv::LINE_AA);
+  cv::polylines(img, kite, true, k, 2, cv::LINE_AA);
+  const cv::Point2d t = c + n * 78;
+  if (letter) cv::putText(img, "N", cv::Point(int(t.x - 11), int(t.y + 12)), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 3, cv::LINE_AA);
+}
+
+cv::Mat3b SheetWithPlan() {
+  cv::Mat3b img(900, 1400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 150, 800, 500), k, 14);
+  cv::line(img, cv::Point(500, 150), cv::Point(500, 650), k, 6);
+  return img;
+}
+
+TEST(PlanStages, NorthArrowGivesTheSheetsNorth) {
+  for (double deg : {0.0, 37.0, 90.0, 165.0, 200.0, 271.0}) {
+    cv::Mat3b img = SheetWithPlan();
+    DrawCompass(img, {1150, 300}, deg);
+    ExtractOptions opt;
+    const plans::Enhanced en = plans::Enhance(img, opt);
+    const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+    const plans::NorthArrow na = plans::FindNorthArrow(en, region);
+    ASSERT_TRUE(na.found) << deg;
+    const double got = std::fmod(std::atan2(na.north.x, -na.north.y) * 180 / M_PI + 360, 360);
+    EXPECT_LT(std::abs(std::remainder(got - deg, 360.0)), 4.0) << deg << " read as " << got;
+  }
+  // A ring with a needle but no N: which end is north is not known, so nothing is claimed.
+  cv::Mat3b img = SheetWithPlan();
+  DrawCompass(img, {1150, 300}, 30, /*letter=*/false);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  EXPECT_FALSE(plans::FindNorthArrow(en, plans::FindPlanRegion(en, opt)).found);
+}
+
+TEST(PlanStages, NorthArrowDecidesASymmetricFootprint) {
+  // A rectangle fits its footprint turned by 0 or 180 degrees equally well; the north arrow
+  // picks the turn.
+  const std::vector<cv::Point> outline = {{100, 100}, {900, 100}, {900, 400}, {100, 400}};
+  OsmBuilding b;
+  b.osm_type = "way";
+  b.osm_id = 1;
+  const Georeference g = Georeference::FromOrigin(48.0, 9.0);
+  Ring fp = {{-20, -7.5}, {20, -7.5}, {20, 7.5}, {-20, 7.5}};
+  GeoPolygon ll;
+  for (const auto& p : fp) ll.outer.push_back(g.Wgs84FromLocal(p));
+  b.parts.push_back(ll);
+  for (double north_deg : {0.0, 180.0}) {
+    plans::NorthArrow na;
+    na.found = true;
+    na.north = cv::Point2d(std::sin(north_deg * M_PI / 180), -std::cos(north_deg * M_PI / 180));
+    Report r;
+    const plans::Match m = plans::MatchFootprint(outline, {}, 20.0, na, {&b}, GeorefOptions{}, &r);
+    ASSERT_TRUE(m.building);
+    // The sheet's north must come out as local +y.
+    const Vec2 o = m.local_from_px.Apply({500, 250});
+    const Vec2 up = m.local_from_px.Apply(cv::Point2d(500, 250) + na.north * 100) - o;
+    EXPECT_GT(up.y() / up.norm(), 0.99) << north_deg;
+  }
+}
+
+TEST(PlanStages, FaintHairlinePartitionIsAWall) {
+  // A hairline partition a camera leaves at 85 % of the paper's brightness still splits the
+  // room; with the faint-line detector off (an impossible dip) the room is one.
+  cv::Mat3b img(700, 1000, cv::Vec3b(245, 245, 245));
+  cv::rectangle(img, cv::Rect(100, 100, 800, 500), cv::Scalar(0, 0, 0), 14);
+  cv::line(img, cv::Point(500, 100), cv::Point(500, 600), cv::Scalar(200, 200, 200), 2, cv::LINE_AA);
+  // Labels: a room has text in it (an empty room walled all round would be a courtyard).
+  cv::putText(img, "A1", cv::Point(260, 360), cv::FONT_HERSHEY_SIMPLEX, 1.5, cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
+  cv::putText(img, "A2", cv::Point(660, 360), cv::FONT_HERSHEY_SIMPLEX, 1.5, cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.2);
+  cv::Mat noise(img.size(), CV_8UC3);
+  cv::RNG rng(3);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 2);
+  img += noise;
+  ExtractOptions opt;
+  {
+    const plans::Enhanced en = plans::Enhance(img, opt);
+    Report r;
+    EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 2u);
+  }
+  opt.line_dip = 0.9;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 1u);
+}
+
+TEST(PlanStages, WallPieceBetweenADoorAndASignIsKept) {
+  // Corridor wall: ...wall | 1 m door | 0.4 m wall piece | sign over the wall | wall...
+  // The short piece touches nothing; it is a wall all the same, and the door is found.
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
+  cv::line(img, cv::Point(100, 350), cv::Point(500, 350), k, 5);
+  cv::line(img, cv::Point(540, 350), cv::Point(556, 350), k, 5);  // 40 px/m: door 1 m, piece 0.4 m
+  cv::rectangle(img, cv::Rect(556, 334, 32, 32), cv::Scalar(19, 6, 227), cv::FILLED);  // red sign
+  cv::line(img, cv::Point(588, 350), cv::Point(1100, 350), k, 5);
+  cv::line(img, cv::Point(800, 100), cv::Point(800, 350), k, 5);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 3u);
+  bool door = false;
+  for (const auto& d : fp.doors) door |= !d.exit && std::abs(d.centre.x - 520) < 10 && std::abs(d.centre.y - 350) < 10;
+  EXPECT_TRUE(door) << "the gap between the wall and the piece is a door";
+}
+
+TEST(PlanStages, NarrowCorridorBetweenParallelWallsStaysOpen) {
+  // Two walls 1.2 m apart (less than the longest door gap bridged) enclose a corridor: gap
+  // bridging along the walls must not fill the space between them.
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
+  cv::line(img, cv::Point(100, 326), cv::Point(1100, 326), k, 5);
+  cv::line(img, cv::Point(100, 374), cv::Point(1100, 374), k, 5);  // 48 px = 1.2 m at 40 px/m
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  ASSERT_EQ(fp.spaces.size(), 3u);
+  int narrow = 0;
+  for (const auto& sp : fp.spaces) narrow += sp.width_px < 50 && sp.kind == SpaceKind::kCorridor;
+  EXPECT_EQ(narrow, 1) << "the 1.2 m corridor is a space of its own";
+}
+
 // The whole pipeline on generated worlds: regression floors well below the targets of the
 // issue; docs/plan.md holds the measured figures.
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
