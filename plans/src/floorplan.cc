@@ -264,7 +264,8 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, int max
 // walls). Other pieces count when they are long, or when they are straight and continue a wall
 // of the network on their own line across a gap no wider than a door (a wall between two door
 // gaps); labels, whose glyphs blur into bars, lie across a room, not on a wall's line.
-cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Rect& box, double s, int max_gap_px) {
+cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Rect& box, double s, int max_gap_px,
+                      double exterior_px) {
   cv::Mat1b linked;
   cv::dilate(signs, linked, cv::Mat(), cv::Point(-1, -1), 2);
   const cv::Mat1b conn = raw | linked;
@@ -284,7 +285,8 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
         if (raw(y, x) && keep[size_t(wl(y, x))]) w(y, x) = 255;
     return w;
   };
-  const int run = std::max(5, int(std::lround(0.5 * s)));
+  // A run is longer than the thickest wall: a thick wall across the axis is no run along it.
+  const int run = std::max({5, int(std::lround(0.5 * s)), int(std::lround(1.5 * exterior_px))});
   for (int pass = 0; pass < 2; ++pass) {
     const cv::Mat1b w = paint();
     cv::Mat1b runs[2];  // horizontal, vertical wall runs of the network so far
@@ -341,7 +343,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // Walls: the wall network and the wall pieces that continue it (see WallNetwork).
   const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
   const cv::Mat1b signs = SignBlobs(e.colour, pr.box, s);
-  const cv::Mat1b walls = WallNetwork(raw, signs, pr.box, s, max_gap_px);
+  const cv::Mat1b walls = WallNetwork(raw, signs, pr.box, s, max_gap_px, ext_px);
   cv::distanceTransform(walls, dt, cv::DIST_L2, 3);
 
   // The building's interior: close the outline across exits and windows, fill.
@@ -369,14 +371,18 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // whenever they are closer than the limit.
   cv::Mat1b bridges_h, bridges_v;  // kept apart: a door gap is a thin run along one axis
   {
-    const int run = std::max(5, int(std::lround(0.5 * s)));
+    // A run is a stretch of wall along the axis. For closing the spaces it must be longer
+    // than the thickest wall (a thick wall across the axis is no run along it, and bridging
+    // from it cuts rooms); door candidates take shorter runs (a wall stub beside a door).
+    const int run_long = std::max({5, int(std::lround(0.5 * s)), int(std::lround(1.5 * ext_px))});
+    const int run_short = std::max(5, int(std::lround(0.5 * s)));
     const int max_total = max_gap_px + int(std::lround(1.5 * s));  // plus a sign hung over the wall
     // Runs of solid wall: a door drawn only faintly across its opening (an outline, a
     // threshold line) is a gap between them too.
     const cv::Mat1b solid_walls = walls & ~e.faint;
     cv::Mat1b st;
     cv::transpose(signs, st);
-    auto bridge = [&](const cv::Mat1b& w, cv::Mat1b* bh, cv::Mat1b* bv) {
+    auto bridge = [&](const cv::Mat1b& w, int run, cv::Mat1b* bh, cv::Mat1b* bv) {
       cv::Mat1b h, v, vt, bt;
       cv::morphologyEx(w, h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
       cv::morphologyEx(w, v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
@@ -385,11 +391,11 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       cv::transpose(BridgeAlongRows(vt, st, max_gap_px, max_total), *bv);
     };
     cv::Mat1b all_h, all_v;
-    bridge(walls, &all_h, &all_v);
+    bridge(walls, run_long, &all_h, &all_v);
     fp.bridges = (all_h | all_v) & ~walls;
     // Door candidates: the gaps (and faint strokes) between solid runs, beside a sign, not
     // under it.
-    bridge(solid_walls, &bridges_h, &bridges_v);
+    bridge(solid_walls, run_short, &bridges_h, &bridges_v);
     bridges_h &= ~solid_walls & ~signs;
     bridges_v &= ~solid_walls & ~signs;
   }
