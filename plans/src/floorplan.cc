@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 
 #include "indoorkit/navmodel/error.h"
 #include "stages.h"
@@ -95,11 +96,15 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
       cv::Mat1b sm, cl;
       cv::blur(e.gray, sm, axis == 0 ? cv::Size(along, 1) : cv::Size(1, along));
       cv::morphologyEx(sm, cl, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, axis == 0 ? cv::Size(1, across) : cv::Size(across, 1)));
-      lines |= (cl - sm) > opt.line_dip * 255;
+      // ... and the pixel itself is darker than its surroundings (the averaging smears the
+      // glyphs of a label into a bar, but the paper between them dips little), and the
+      // response is thin across the line: a hairline gives a few pixels, a smeared line of
+      // text its glyph height.
+      cv::Mat1b r = ((cl - sm) > opt.line_dip * 255) & (blackhat > 0.4 * opt.line_dip * 255);
+      cv::Mat1b wide;
+      cv::morphologyEx(r, wide, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, axis == 0 ? cv::Size(1, 7) : cv::Size(7, 1)));
+      lines |= r & ~wide;
     }
-    // ... and the pixel itself is darker than its surroundings: the averaging smears glyphs
-    // of a label into a bar, but the paper between them does not dip.
-    lines &= blackhat > 0.4 * opt.line_dip * 255;
   }
   const cv::Mat1b strong = (e.gray < opt.dark_threshold * 255) | (blackhat > 40);
   e.dark = (strong | lines) & ~colour_core & ~rim;
