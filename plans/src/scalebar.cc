@@ -45,17 +45,32 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
     const int h = std::max(20, bar.box.height * 4);
     const cv::Rect strip = cv::Rect(bar.box.x - h, bar.box.y - h, bar.box.width + 3 * h, h) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
     if (strip.area() <= 0) continue;
-    const std::string t = reader.Read(e.gray, strip, 60.0);
     // The largest number followed by "m" is the bar's length.
-    double metres = 0;
-    for (size_t k = 0; k < t.size(); ++k) {
-      if (!std::isdigit(static_cast<unsigned char>(t[k]))) continue;
-      size_t j = k;
-      while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
-      size_t m = j;
-      while (m < t.size() && t[m] == ' ') ++m;
-      if (m < t.size() && t[m] == 'm') metres = std::max(metres, std::atof(t.substr(k, j - k).c_str()));
-      k = j;
+    auto metres_in = [](const std::string& t) {
+      double metres = 0;
+      for (size_t k = 0; k < t.size(); ++k) {
+        if (!std::isdigit(static_cast<unsigned char>(t[k]))) continue;
+        size_t j = k;
+        while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
+        size_t m = j;
+        while (m < t.size() && t[m] == ' ') ++m;
+        if (m < t.size() && t[m] == 'm') metres = std::max(metres, std::atof(t.substr(k, j - k).c_str()));
+        k = j;
+      }
+      return metres;
+    };
+    // Tesseract wants glyphs some 30 px high: the strip is cut down to its ink first.
+    auto Tight = [&](const cv::Rect& r) {
+      const cv::Rect t = cv::boundingRect(e.gray(r) < 0.6 * 255);
+      if (t.area() <= 0) return r;
+      return (t + r.tl() - cv::Point(4, 4) + cv::Size(8, 8)) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
+    };
+    double metres = metres_in(reader.Read(e.gray, strip, 60.0));
+    if (metres <= 0) {
+      // A single-line read of "0      10 m" can lose the far label in the white space: read
+      // the strip over the bar's far end on its own.
+      const cv::Rect end = cv::Rect(bar.box.br().x - 2 * h, bar.box.y - h, 4 * h, h) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
+      if (end.area() > 0) metres = metres_in(reader.Read(e.gray, Tight(end), 44.0));
     }
     if (metres >= 1 && metres <= 200) {
       best = bar.box.width / metres;
