@@ -82,7 +82,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanOcrUnavailable, "PLAN_OCR_UNAVAILABLE", "Tesseract or its English data is missing; room numbers were not read"},
     {Code::kPlanOcrRead, "PLAN_OCR_READ", "how many room numbers were read"},
     {Code::kPlanScaleBar, "PLAN_SCALE_BAR", "a graphic scale bar was read and gives the plan's scale"},
-    {Code::kPlanSpaceRepaired, "PLAN_SPACE_REPAIRED", "a space outline that touched itself was reduced to its largest simple loop"},
+    {Code::kPlanSpaceRepaired, "PLAN_SPACE_REPAIRED", "a space outline that touched itself was reduced to its largest simple loop, or a hole touching the outline was dropped"},
     {Code::kPlanNorthArrow, "PLAN_NORTH_ARROW", "a north arrow was read; it decides between footprint orientations that fit equally well"},
     {Code::kExportNotGeoreferenced, "EXPORT_NOT_GEOREFERENCED", "the model has no georeference: coordinates are written in the local frame, without a CRS"},
     {Code::kExportSpaceSkipped, "EXPORT_SPACE_SKIPPED", "a space whose polygon collapses at the written precision was left out of the export"},

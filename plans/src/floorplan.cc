@@ -398,11 +398,11 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::Mat1b all_h, all_v;
     bridge(walls, run_long, &all_h, &all_v);
     fp.bridges = (all_h | all_v) & ~walls;
-    // Door candidates: the gaps (and faint strokes) between solid runs, beside a sign, not
-    // under it.
+    // Door candidates: the gaps (and faint strokes) between solid runs; the part of a gap
+    // under a sign is told apart below.
     bridge(solid_walls, run_short, &bridges_h, &bridges_v);
-    bridges_h &= ~solid_walls & ~signs;
-    bridges_v &= ~solid_walls & ~signs;
+    bridges_h &= ~solid_walls;
+    bridges_v &= ~solid_walls;
   }
   // Then skeleton end points prolonged across what remains.
   cv::Mat1b skel;
@@ -678,13 +678,20 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     };
     for (int i = 1; i < dn; ++i) {
       const int w = ds(i, cv::CC_STAT_WIDTH), h = ds(i, cv::CC_STAT_HEIGHT);
-      const double len = std::max(w, h), th = std::min(w, h);
+      const double th = std::min(w, h);
+      // A sign hung over the wall covers part of a gap, or all of it (then there is no
+      // door): the door is the part of the gap that is not under a sign.
+      const cv::Rect gap_box(ds(i, cv::CC_STAT_LEFT), ds(i, cv::CC_STAT_TOP), w, h);
+      const cv::Mat1b open = (dl(gap_box) == i) & ~signs(gap_box);
+      cv::Mat1b along;
+      cv::reduce(open, along, w >= h ? 0 : 1, cv::REDUCE_MAX);
+      const double len = cv::countNonZero(along);
       const double width_m = len / s;
       if (width_m < 0.55 || width_m > 1.7 || th > 0.7 * s || th > 0.6 * len) continue;
-      const cv::Point2d c(ds(i, cv::CC_STAT_LEFT) + w / 2.0, ds(i, cv::CC_STAT_TOP) + h / 2.0);
-      // A sign hung over the wall is not a door: the gap was colour.
-      const cv::Rect gap_box(ds(i, cv::CC_STAT_LEFT), ds(i, cv::CC_STAT_TOP), w, h);
-      const bool under_sign = cv::countNonZero(e.colour(gap_box)) > 0.3 * gap_box.area();
+      const cv::Moments mo = cv::moments(open, true);
+      if (mo.m00 <= 0) continue;
+      const cv::Point2d c(gap_box.x + mo.m10 / mo.m00, gap_box.y + mo.m01 / mo.m00);
+      const bool under_sign = false;
       const cv::Point2d n = w >= h ? cv::Point2d(0, 1) : cv::Point2d(1, 0);  // across the wall
       int a = -1, b = -1;
       // A door drawn with its leaf and swing arc closes a quarter-circle cell off the room

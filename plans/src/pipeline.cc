@@ -243,8 +243,22 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
                        " of " + FormatFixed(before, 2) + " m2)");
         }
       }
-      if (r == 0) out.polygon.outer = ring;
-      else if (ring.size() >= 3 && PointInRing(ring[0], out.polygon.outer)) out.polygon.holes.push_back(ring);
+      if (r == 0) {
+        out.polygon.outer = ring;
+      } else if (ring.size() >= 3 && PointInRing(ring[0], out.polygon.outer)) {
+        // A hole whose pixel contour touches the outline (an island of ink joined to the wall
+        // at one pixel) would make an invalid polygon: it is dropped, and said so.
+        bool touches = false;
+        for (size_t i = 0; i < ring.size() && !touches; ++i)
+          for (size_t j = 0; j < out.polygon.outer.size() && !touches; ++j)
+            touches = SegmentsIntersect(ring[i], ring[(i + 1) % ring.size()], out.polygon.outer[j],
+                                        out.polygon.outer[(j + 1) % out.polygon.outer.size()]);
+        if (touches)
+          rep->Add(Code::kPlanSpaceRepaired, Severity::kInfo, "spaces", out.id,
+                   "a hole touching the outline was dropped (" + FormatFixed(std::abs(SignedArea(ring)), 2) + " m2)");
+        else
+          out.polygon.holes.push_back(ring);
+      }
     }
     Orient(&out.polygon);
     s.spaces.push_back(std::move(out));
