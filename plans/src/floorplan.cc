@@ -600,7 +600,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // A courtyard is enclosed by exterior walls and empty: no labels, signs or routes in it.
     const double ink_inside = double(cv::countNonZero((e.dark(pad) | e.colour(pad)) & m)) +
                               double(cv::countNonZero(raw(pad) & ~m & ~walls(pad)));
-    if (ring_n > 0 && thick_px / ring_n > 0.93 && area > 20 * min_area_px && ink_inside < 0.004 * area) {
+    if (std::getenv("IK_CY") && area > 20 * min_area_px) fprintf(stderr, "region %d area %d thick %.3f ink %.4f\n", i, area, ring_n > 0 ? thick_px / ring_n : -1, ink_inside / area);
+    // (Windows drawn in the courtyard's walls make them look thinner: with no ink at all
+    // inside, most of the ring being exterior wall is enough.)
+    const double thick_share = ring_n > 0 ? thick_px / ring_n : 0;
+    if (area > 20 * min_area_px && ((thick_share > 0.93 && ink_inside < 0.004 * area) ||
+                                    (thick_share > 0.8 && ink_inside < 0.0005 * area))) {
       ++courtyards;
       continue;
     }

@@ -250,6 +250,28 @@ TEST(PlanStages, NarrowCorridorBetweenParallelWallsStaysOpen) {
   EXPECT_EQ(narrow, 1) << "the 1.2 m corridor is a space of its own";
 }
 
+TEST(PlanPipeline, CourtyardWithWindowsIsOutside) {
+  // The bundled ru-courtyard sample (2 MP): the windows drawn in the courtyard's walls make them
+  // look thinner than exterior walls, but the courtyard is empty, so it is outside, not a room.
+  const std::string world = test::SourcePath("samples/worlds/ru-courtyard");
+  const std::string bytes = ReadFileToString(world + "/photo.jpg");
+  const OsmData osm = ReadOsm(world + "/neighbourhood.osm");
+  const Building truth = BuildingFromJson(ReadFileToString(world + "/truth.indoor.json"));
+  ASSERT_FALSE(truth.footprint.holes.empty());
+  Report report;
+  const PlanResult r = RunPlanPipeline(std::vector<uint8_t>(bytes.begin(), bytes.end()), "photo.jpg", &osm, {}, &report);
+  ASSERT_TRUE(r.georeferenced);
+  EXPECT_EQ(report.Count(Code::kPlanCourtyard), 1u);
+  // Both models are in the building's local frame (origin at the OSM footprint's centroid,
+  // within a metre of the truth's): the courtyard's centre lies in no space.
+  const Vec2 c = Centroid(Polygon{truth.footprint.holes[0], {}});
+  for (const auto& sp : r.building.storeys[0].spaces) {
+    bool in = PointInRing(c, sp.polygon.outer);  // a corridor round the courtyard has it as a hole
+    for (const auto& h : sp.polygon.holes) in = in && !PointInRing(c, h);
+    EXPECT_FALSE(in) << sp.id << " covers the courtyard";
+  }
+}
+
 // The whole pipeline on generated worlds: regression floors well below the targets of the
 // issue; docs/plan.md holds the measured figures.
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
