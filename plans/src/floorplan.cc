@@ -696,7 +696,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       const cv::Moments mo = cv::moments(open, true);
       if (mo.m00 <= 0) continue;
       const cv::Point2d c(gap_box.x + mo.m10 / mo.m00, gap_box.y + mo.m01 / mo.m00);
-      const bool under_sign = false;
       const cv::Point2d n = w >= h ? cv::Point2d(0, 1) : cv::Point2d(1, 0);  // across the wall
       int a = -1, b = -1;
       // A door drawn with its leaf and swing arc closes a quarter-circle cell off the room
@@ -709,7 +708,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       d.centre = c;
       d.width_px = len;
       if (a >= 0 && b >= 0 && a != b) {
-        if (under_sign) continue;
         d.space_a = a;
         d.space_b = b;
       } else if ((a >= 0 && b == -2) || (b >= 0 && a == -2)) {
