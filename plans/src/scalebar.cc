@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <sstream>
+#include <tuple>
 
 #include "stages.h"
 #include "text_reader.h"
@@ -22,18 +23,49 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
   const int n = cv::connectedComponentsWithStats(ink, l, st, c, 8, CV_32S);
   struct Bar {
     cv::Rect box;
+    bool followed = false;  // measured along its outline
+  };
+  // A bar of alternating filled and open segments is solid ink only where filled; it goes on
+  // as far as its outline does (ink, faint too, along both its top and its bottom row).
+  const cv::Mat1b any = e.dark & ~outside;
+  auto extend = [&](const cv::Rect& b) {
+    auto outline_at = [&](int x) {
+      if (x < 0 || x >= any.cols) return false;
+      bool top = false, bottom = false;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int yt = b.y + dy, yb = b.y + b.height - 1 + dy;
+        top = top || (yt >= 0 && yt < any.rows && any(yt, x));
+        bottom = bottom || (yb >= 0 && yb < any.rows && any(yb, x));
+      }
+      return top && bottom;
+    };
+    int x1 = b.br().x, x0 = b.x - 1;
+    while (x1 - b.br().x < 3 * b.width && outline_at(x1)) ++x1;
+    while (b.x - x0 < 3 * b.width && outline_at(x0)) --x0;
+    return cv::Rect(x0 + 1, b.y, x1 - x0 - 1, b.height);
   };
   std::vector<Bar> bars;
   for (int i = 1; i < n; ++i) {
-    const cv::Rect b(st(i, cv::CC_STAT_LEFT), st(i, cv::CC_STAT_TOP), st(i, cv::CC_STAT_WIDTH), st(i, cv::CC_STAT_HEIGHT));
-    if (b.width < 0.03 * e.dark.cols || b.height < 4 || b.height * 8 > b.width) continue;
-    if (double(st(i, cv::CC_STAT_AREA)) < 0.3 * b.area()) continue;  // a bar, not a line
-    bars.push_back({b});
+    const cv::Rect b0(st(i, cv::CC_STAT_LEFT), st(i, cv::CC_STAT_TOP), st(i, cv::CC_STAT_WIDTH), st(i, cv::CC_STAT_HEIGHT));
+    if (b0.width < 0.012 * e.dark.cols || b0.height < 4 || b0.height * 3 > b0.width) continue;
+    if (double(st(i, cv::CC_STAT_AREA)) < 0.3 * b0.area()) continue;  // a bar, not a line
+    // Only a filled part too short to be a bar is followed along its outline: a bar long
+    // enough on its own is measured as before.
+    const cv::Rect b = b0.width < 0.03 * e.dark.cols ? extend(b0) : b0;
+    if (b.width < 0.03 * e.dark.cols || b.height * 8 > b.width) continue;
+    bars.push_back({b, b != b0});
   }
+  // One bar found twice (its filled segments are components of their own).
+  std::sort(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) {
+    return std::make_tuple(a.box.x, a.box.y, a.box.width) < std::make_tuple(b.box.x, b.box.y, b.box.width);
+  });
+  bars.erase(std::unique(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) { return a.box == b.box; }), bars.end());
   if (bars.empty()) return 0;
   // Reading costs tens of milliseconds a strip: the eight most bar-like (longest for their
   // height) are read.
+  // Solid bars first (as found before outlines were followed), each group most bar-like first.
   std::stable_sort(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) {
+    if (a.followed != b.followed) return !a.followed;
     return double(a.box.width) / a.box.height > double(b.box.width) / b.box.height;
   });
   if (bars.size() > 8) bars.resize(8);
@@ -61,11 +93,12 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
     };
     // Tesseract wants glyphs some 30 px high: the strip is cut down to its ink first.
     auto Tight = [&](const cv::Rect& r) {
-      const cv::Rect t = cv::boundingRect(e.gray(r) < 0.6 * 255);
+      const cv::Rect t = cv::boundingRect(e.dark(r));
       if (t.area() <= 0) return r;
       return (t + r.tl() - cv::Point(4, 4) + cv::Size(8, 8)) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
     };
     double metres = metres_in(reader.Read(e.gray, strip, 60.0));
+    if (metres <= 0) metres = metres_in(reader.Read(e.gray, Tight(strip), 48.0));
     if (metres <= 0) {
       // A single-line read of "0      10 m" can lose the far label in the white space: read
       // the strip over the bar's far end on its own.
