@@ -272,6 +272,23 @@ TEST(PlanPipeline, CourtyardWithWindowsIsOutside) {
   }
 }
 
+TEST(PlanStages, ScaleBarWithAnOpenSegmentIsMeasuredToItsEnd) {
+  // "0 ---- 10 m": a filled segment and an open one drawn only in a light outline (as small
+  // drawings leave it). The bar is the two together: 120 px for 10 m.
+  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(300, 200, 1200, 800), k, 14);
+  cv::line(img, cv::Point(900, 200), cv::Point(900, 1000), k, 6);
+  cv::rectangle(img, cv::Rect(200, 1200, 60, 8), k, cv::FILLED);
+  cv::rectangle(img, cv::Rect(260, 1200, 60, 8), cv::Scalar(120, 120, 120), 1);
+  cv::putText(img, "0", cv::Point(192, 1185), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  cv::putText(img, "10 m", cv::Point(300, 1185), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r), 12.0, 0.3);
+}
+
 // The whole pipeline on generated worlds: regression floors well below the targets of the
 // issue; docs/plan.md holds the measured figures.
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
