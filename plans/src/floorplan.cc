@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <functional>
 
 #include "indoorkit/navmodel/error.h"
 #include "stages.h"
@@ -262,8 +261,6 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, int max
   return out;
 }
 
-}  // namespace
-
 // The walls among the plan's ink. The wall network is the largest ink structure; signs that
 // hang over a wall cut it, so connectivity is taken through them (their pixels are not
 // walls). Other pieces count when they are long, or when they are straight and continue a wall
@@ -334,6 +331,8 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
   }
   return paint();
 }
+
+}  // namespace
 
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
                              Report* report) {
@@ -600,7 +599,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // A courtyard is enclosed by exterior walls and empty: no labels, signs or routes in it.
     const double ink_inside = double(cv::countNonZero((e.dark(pad) | e.colour(pad)) & m)) +
                               double(cv::countNonZero(raw(pad) & ~m & ~walls(pad)));
-    if (std::getenv("IK_CY") && area > 20 * min_area_px) fprintf(stderr, "region %d area %d thick %.3f ink %.4f\n", i, area, ring_n > 0 ? thick_px / ring_n : -1, ink_inside / area);
     // (Windows drawn in the courtyard's walls make them look thinner: with no ink at all
     // inside, most of the ring being exterior wall is enough.)
     const double thick_share = ring_n > 0 ? thick_px / ring_n : 0;

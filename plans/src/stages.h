@@ -84,6 +84,9 @@ struct PlanRegion {
 PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt);
 
 /// Walls, bridges, outline and spaces at the given scale (0: the region's estimate).
+FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& region, double px_per_m,
+                             const ExtractOptions& opt, Report* report);
+
 /// The escape routes drawn in green inside the building, as polylines in rectified pixels
 /// (signs and arrowheads removed by their width).
 /// A line runs towards its arrowhead where one was found at exactly one of its ends.
@@ -92,9 +95,6 @@ struct EscapeRoutePx {
   bool directed = false;
 };
 std::vector<EscapeRoutePx> ExtractEscapeRoutes(const Enhanced& e, const FloorPlanPx& fp, double px_per_m);
-
-FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& region, double px_per_m,
-                             const ExtractOptions& opt, Report* report);
 
 /// Pixels per metre from a graphic scale bar with a "N m" label outside the drawing; 0 if none.
 double FindScaleBar(const Enhanced& e, const PlanRegion& region, Report* report);
