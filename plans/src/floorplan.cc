@@ -68,10 +68,9 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   cv::max(bg, 30, bg);
   cv::divide(g, bg, e.gray, 255.0);  // saturating 8-bit division
   // Signal colours: saturated and not dark.
-  cv::Mat3b hsv;
-  cv::cvtColor(e.balanced, hsv, cv::COLOR_BGR2HSV);
+  cv::cvtColor(e.balanced, e.hsv, cv::COLOR_BGR2HSV);
   std::vector<cv::Mat1b> hch;
-  cv::split(hsv, hch);
+  cv::split(e.hsv, hch);
   e.colour = (hch[1] > opt.colour_saturation_min * 255) & (hch[2] > 70);
   cv::morphologyEx(e.colour, e.colour, cv::MORPH_OPEN, cv::Mat());
   const cv::Mat1b colour_core = e.colour.clone();
@@ -739,8 +738,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
 
   // You are here: a red blob that is not a square sign.
   {
-    cv::Mat3b hsv;
-    cv::cvtColor(e.balanced, hsv, cv::COLOR_BGR2HSV);
+    const cv::Mat3b& hsv = e.hsv;
     cv::Mat1b red;
     cv::inRange(hsv, cv::Scalar(0, 110, 80), cv::Scalar(8, 255, 255), red);
     cv::Mat1b red2;
@@ -794,11 +792,9 @@ namespace indoorkit::plans {
 // to a one-pixel skeleton and traced into polylines.
 std::vector<EscapeRoutePx> ExtractEscapeRoutes(const Enhanced& e, const FloorPlanPx& fp, double px_per_m) {
   std::vector<EscapeRoutePx> out;
-  if (e.balanced.empty() || fp.inside.empty() || px_per_m <= 0) return out;
-  cv::Mat3b hsv;
-  cv::cvtColor(e.balanced, hsv, cv::COLOR_BGR2HSV);
+  if (e.hsv.empty() || fp.inside.empty() || px_per_m <= 0) return out;
   cv::Mat1b green;
-  cv::inRange(hsv, cv::Scalar(35, 90, 60), cv::Scalar(90, 255, 255), green);
+  cv::inRange(e.hsv, cv::Scalar(35, 90, 60), cv::Scalar(90, 255, 255), green);
   green &= e.colour;
   cv::Mat1b inside;
   cv::dilate(fp.inside, inside, cv::Mat(), cv::Point(-1, -1), 2);

@@ -31,6 +31,7 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
 
 struct Enhanced {
   cv::Mat3b balanced;  // white-balanced colour
+  cv::Mat3b hsv;       // the same in HSV (the colour stages read it)
   cv::Mat1b gray;      // flat-fielded brightness, paper ~ 255
   cv::Mat1b dark;      // ink (not signal colour)
   cv::Mat1b faint;     // the part of it that is only a faint line (a hairline, a door drawn faintly)
