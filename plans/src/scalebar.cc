@@ -62,8 +62,7 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
   bars.erase(std::unique(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) { return a.box == b.box; }), bars.end());
   if (bars.empty()) return 0;
   // Reading costs tens of milliseconds a strip: the eight most bar-like (longest for their
-  // height) are read.
-  // Solid bars first (as found before outlines were followed), each group most bar-like first.
+  // height) are read, solid bars before those measured along their outline.
   std::stable_sort(bars.begin(), bars.end(), [](const Bar& a, const Bar& b) {
     if (a.followed != b.followed) return !a.followed;
     return double(a.box.width) / a.box.height > double(b.box.width) / b.box.height;
@@ -71,32 +70,32 @@ double FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
   if (bars.size() > 8) bars.resize(8);
   TextLineReader reader("0123456789m ");
   if (!reader.Start()) return 0;
+  // The largest number followed by "m" is the bar's length.
+  auto metres_in = [](const std::string& t) {
+    double metres = 0;
+    for (size_t k = 0; k < t.size(); ++k) {
+      if (!std::isdigit(static_cast<unsigned char>(t[k]))) continue;
+      size_t j = k;
+      while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
+      size_t m = j;
+      while (m < t.size() && t[m] == ' ') ++m;
+      if (m < t.size() && t[m] == 'm') metres = std::max(metres, std::atof(t.substr(k, j - k).c_str()));
+      k = j;
+    }
+    return metres;
+  };
+  // Tesseract wants glyphs some 30 px high: the strip is cut down to its ink first.
+  auto Tight = [&](const cv::Rect& r) {
+    const cv::Rect t = cv::boundingRect(e.dark(r));
+    if (t.area() <= 0) return r;
+    return (t + r.tl() - cv::Point(4, 4) + cv::Size(8, 8)) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
+  };
   double best = 0;
   for (const auto& bar : bars) {
     // The labels: a strip above the bar, from a little left of it to a little beyond.
     const int h = std::max(20, bar.box.height * 4);
     const cv::Rect strip = cv::Rect(bar.box.x - h, bar.box.y - h, bar.box.width + 3 * h, h) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
     if (strip.area() <= 0) continue;
-    // The largest number followed by "m" is the bar's length.
-    auto metres_in = [](const std::string& t) {
-      double metres = 0;
-      for (size_t k = 0; k < t.size(); ++k) {
-        if (!std::isdigit(static_cast<unsigned char>(t[k]))) continue;
-        size_t j = k;
-        while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
-        size_t m = j;
-        while (m < t.size() && t[m] == ' ') ++m;
-        if (m < t.size() && t[m] == 'm') metres = std::max(metres, std::atof(t.substr(k, j - k).c_str()));
-        k = j;
-      }
-      return metres;
-    };
-    // Tesseract wants glyphs some 30 px high: the strip is cut down to its ink first.
-    auto Tight = [&](const cv::Rect& r) {
-      const cv::Rect t = cv::boundingRect(e.dark(r));
-      if (t.area() <= 0) return r;
-      return (t + r.tl() - cv::Point(4, 4) + cv::Size(8, 8)) & cv::Rect(0, 0, e.gray.cols, e.gray.rows);
-    };
     double metres = metres_in(reader.Read(e.gray, strip, 60.0));
     if (metres <= 0) metres = metres_in(reader.Read(e.gray, Tight(strip), 48.0));
     if (metres <= 0) {
