@@ -190,14 +190,31 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     for (size_t i = 0; i < cs.size(); ++i)
       if (hier[i][3] < 0 && (hier[best][3] >= 0 || cv::contourArea(cs[i]) > cv::contourArea(cs[best]))) best = i;
     pr.outline = cs[best];
-    // Courtyards: large holes with (almost) no ink inside.
+    {
+      // Thin appendages are no part of the building: the blurred rim of a red "you are here"
+      // text joined to the wall by its pin, a label run into the outer wall. An opening of the
+      // filled outline by about a metre takes them off (a notch of the footprint is wider).
+      const int ko = std::clamp(int(1.2 * pr.px_per_m_estimate), int(0.008 * long_side), int(0.02 * long_side)) | 1;
+      cv::Mat1b fill = cv::Mat1b::zeros(closed.size());
+      cv::drawContours(fill, cs, int(best), 255, cv::FILLED);
+      cv::morphologyEx(fill, fill, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(ko, ko)));
+      std::vector<std::vector<cv::Point>> os;
+      cv::findContours(fill, os, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+      size_t big = 0;
+      for (size_t i = 1; i < os.size(); ++i)
+        if (cv::contourArea(os[i]) > cv::contourArea(os[big])) big = i;
+      if (!os.empty() && cv::contourArea(os[big]) > 0.9 * cv::contourArea(pr.outline)) pr.outline = os[big];
+    }
+    // Courtyards: large holes with (almost) no ink inside. A room drawn empty (no label: CAD
+    // sheets) is such a hole too; the footprint match weighs both readings (match.cc).
     const double outer_area = cv::contourArea(pr.outline);
     for (size_t i = 0; i < cs.size(); ++i) {
       if (hier[i][3] != int(best) || cv::contourArea(cs[i]) < 0.03 * outer_area) continue;
-      cv::Mat1b m = cv::Mat1b::zeros(e.dark.size());
-      cv::drawContours(m, cs, int(i), 255, cv::FILLED);
+      const cv::Rect bb = cv::boundingRect(cs[i]) & cv::Rect(0, 0, e.dark.cols, e.dark.rows);
+      cv::Mat1b m = cv::Mat1b::zeros(bb.size());
+      cv::drawContours(m, cs, int(i), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -bb.tl());
       cv::erode(m, m, cv::Mat(), cv::Point(-1, -1), 3);
-      if (cv::countNonZero(e.dark & m) < 0.004 * cv::countNonZero(m)) pr.holes.push_back(cs[i]);
+      if (cv::countNonZero(e.dark(bb) & m) < 0.004 * cv::countNonZero(m)) pr.holes.push_back(cs[i]);
     }
   }
   return pr;

@@ -189,14 +189,20 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
           }
         Umeyama(s3, d3, &scale, &angle, &t);
       }
+      // The plan's empty holes are courtyards or rooms drawn empty: the overlap is taken
+      // both with and without them, the better reading counts.
       Polygon Pt{ApplyRing(P, scale, angle, t), {}};
-      for (const auto& h : Pp.holes) Pt.holes.push_back(ApplyRing(h, scale, angle, t));
-      double inter = 0, qa = 0;
-      for (const auto& q : parts) {
-        inter += IntersectionArea(Pt, q);
-        qa += Area(q);
+      double iou = 0;
+      for (int with_holes = 0; with_holes <= (Pp.holes.empty() ? 0 : 1); ++with_holes) {
+        if (with_holes)
+          for (const auto& h : Pp.holes) Pt.holes.push_back(ApplyRing(h, scale, angle, t));
+        double inter = 0, qa = 0;
+        for (const auto& q : parts) {
+          inter += IntersectionArea(Pt, q);
+          qa += Area(q);
+        }
+        iou = std::max(iou, inter / (Area(Pt) + qa - inter));
       }
-      const double iou = inter / (Area(Pt) + qa - inter);
       const double px_per_m = 1.0 / scale;
       const double lr = std::log(px_per_m / std::max(1e-9, px_per_m_estimate));
       const double prior = std::exp(-0.5 * lr * lr / (opt.scale_prior_sigma * opt.scale_prior_sigma));

@@ -87,7 +87,9 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // Georeference on the region's outline first: a matched footprint gives the plan its
   // scale, which the wall extraction then uses.
   plans::Match match;
-  const double px_per_m_bar = plans::FindScaleBar(en, region, rep);
+  const plans::ScaleBar bar = plans::FindScaleBar(en, region, rep);
+  const double px_per_m_bar = bar.px_per_m;
+  if (bar.px_per_m > 0 && bar.in_region) region = plans::FindPlanRegionWithout(en, bar, opt.extract);
   lap("scalebar");
   const plans::NorthArrow north = plans::FindNorthArrow(en, region);
   if (north.found)

@@ -97,8 +97,18 @@ struct EscapeRoutePx {
 };
 std::vector<EscapeRoutePx> ExtractEscapeRoutes(const Enhanced& e, const FloorPlanPx& fp, double px_per_m);
 
-/// Pixels per metre from a graphic scale bar with a "N m" label outside the drawing; 0 if none.
-double FindScaleBar(const Enhanced& e, const PlanRegion& region, Report* report);
+/// A graphic scale bar with a "N m" label beside the drawing.
+struct ScaleBar {
+  double px_per_m = 0;  // 0: none found
+  cv::Rect box;         // the bar with its labels
+  bool in_region = false;  // drawn so close to the plan that the region took it in
+};
+/// Finds the scale bar outside the drawing, or inside the region when it stands on its own
+/// there (no other ink on its line beyond its ends).
+ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& region, Report* report);
+/// The plan region found again with the bar and its labels left out (a bar drawn within a
+/// metre or so of the building is closed into the region and would bulge its outline).
+PlanRegion FindPlanRegionWithout(const Enhanced& e, const ScaleBar& bar, const ExtractOptions& opt);
 
 /// The north arrow beside the plan: a ring with a needle and an "N" beyond its north end.
 struct NorthArrow {

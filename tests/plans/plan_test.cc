@@ -286,7 +286,83 @@ TEST(PlanStages, ScaleBarWithAnOpenSegmentIsMeasuredToItsEnd) {
   ExtractOptions opt;
   const plans::Enhanced en = plans::Enhance(img, opt);
   Report r;
-  EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r), 12.0, 0.3);
+  EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 12.0, 0.3);
+}
+
+TEST(PlanStages, ScaleBarDrawnAgainstThePlanIsTakenOutOfItsRegion) {
+  // The bar and its labels some 40 px below the outer wall: the region (closed over gaps of
+  // about a metre) takes them in. The bar is still found, and the region found again without
+  // it ends at the wall.
+  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(300, 200, 1200, 800), k, 14);
+  cv::line(img, cv::Point(900, 200), cv::Point(900, 1000), k, 6);
+  cv::rectangle(img, cv::Rect(320, 1040, 120, 9), k, cv::FILLED);
+  cv::rectangle(img, cv::Rect(440, 1040, 120, 9), k, 2);
+  cv::putText(img, "0", cv::Point(312, 1032), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  cv::putText(img, "10 m", cv::Point(540, 1032), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  ASSERT_GT(cv::boundingRect(region.outline).br().y, 1020) << "the fixture must put the bar into the region";
+  Report r;
+  const plans::ScaleBar bar = plans::FindScaleBar(en, region, &r);
+  EXPECT_NEAR(bar.px_per_m, 24.0, 0.5);
+  EXPECT_TRUE(bar.in_region);
+  const plans::PlanRegion again = plans::FindPlanRegionWithout(en, bar, opt);
+  EXPECT_LT(cv::boundingRect(again.outline).br().y, 1012);
+}
+
+TEST(PlanStages, WallPiecesInsideThePlanAreNoScaleBar) {
+  // Exterior wall pieces between windows are long solid bars too; inside the region they have
+  // their neighbours on their line and are not read as a scale bar.
+  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  for (int x = 300; x < 1500; x += 200) cv::rectangle(img, cv::Rect(x, 200, 160, 12), k, cv::FILLED);
+  cv::rectangle(img, cv::Rect(300, 200, 1200, 800), k, 12);
+  cv::rectangle(img, cv::Rect(300, 200, 1200, 12), cv::Scalar(250, 250, 250), cv::FILLED);
+  for (int x = 300; x < 1500; x += 200) cv::rectangle(img, cv::Rect(x, 200, 160, 12), k, cv::FILLED);
+  cv::putText(img, "10 m", cv::Point(400, 185), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  EXPECT_EQ(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 0.0);
+}
+
+TEST(PlanStages, ThinAppendageIsNoPartOfTheOutline) {
+  // A "you are here" text whose blurred rim joins the outer wall: a thin strip of ink running
+  // 150 px out of the building. The outline ends at the wall.
+  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(300, 200, 1200, 800), k, 14);
+  cv::line(img, cv::Point(900, 200), cv::Point(900, 1000), k, 6);
+  for (int x = 1507; x < 1660; x += 12) cv::rectangle(img, cv::Rect(x, 400, 9, 12), k, 2);
+  cv::line(img, cv::Point(1500, 406), cv::Point(1660, 406), k, 1);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const cv::Rect bb = cv::boundingRect(plans::FindPlanRegion(en, opt).outline);
+  EXPECT_LT(bb.br().x, 1530);
+  EXPECT_GT(bb.br().x, 1490);
+}
+
+TEST(PlanStages, EmptyRoomsAreNoCourtyardsForTheFootprintMatch) {
+  // The plan outline with two empty holes (rooms drawn without labels look so): matched to a
+  // footprint without courtyards, the fit counts without them.
+  const std::vector<cv::Point> outline = {{100, 100}, {900, 100}, {900, 400}, {100, 400}};
+  const std::vector<std::vector<cv::Point>> holes = {{{120, 120}, {320, 120}, {320, 240}, {120, 240}},
+                                                     {{400, 260}, {600, 260}, {600, 380}, {400, 380}}};
+  OsmBuilding b;
+  b.osm_type = "way";
+  b.osm_id = 1;
+  const Georeference g = Georeference::FromOrigin(48.0, 9.0);
+  GeoPolygon ll;
+  for (const auto& p : Ring{{-20, -7.5}, {20, -7.5}, {20, 7.5}, {-20, 7.5}}) ll.outer.push_back(g.Wgs84FromLocal(p));
+  b.parts.push_back(ll);
+  Report r;
+  const plans::Match m = plans::MatchFootprint(outline, holes, 20.0, plans::NorthArrow{}, {&b}, GeorefOptions{}, &r);
+  ASSERT_TRUE(m.building);
+  EXPECT_GT(m.iou, 0.95);
+  EXPECT_NEAR(1.0 / m.local_from_px.scale, 20.0, 0.3);
 }
 
 // The whole pipeline on generated worlds: regression floors well below the targets of the
