@@ -142,7 +142,6 @@ double RectangleAspect(const std::vector<cv::Point2d>& q, const cv::Point2d& pp,
     const double a3 = (n3[0] * n3[0] + n3[1] * n3[1]) / ff2 + n3[2] * n3[2];
     return std::sqrt(a2 / a3);
   };
-  const double diag = 2 * std::hypot(pp.x, pp.y);
   const double f_typical = 0.9 * 2 * std::max(pp.x, pp.y);
   const double side_ratio = (std::hypot(q[1].x - q[0].x, q[1].y - q[0].y) + std::hypot(q[2].x - q[3].x, q[2].y - q[3].y)) /
                             (std::hypot(q[3].x - q[0].x, q[3].y - q[0].y) + std::hypot(q[2].x - q[1].x, q[2].y - q[1].y));
@@ -154,8 +153,12 @@ double RectangleAspect(const std::vector<cv::Point2d>& q, const cv::Point2d& pp,
   if (!(f2 > 0) || std::abs(n2[2] * n3[2]) < 1e-12) return fallback();
   const double f = std::sqrt(f2);
   const double aspect = aspect_for(f2);
-  // An unstable focal (nearly fronto-parallel view) is not worth trusting.
-  if (f < 0.2 * diag || f > 8 * diag || !std::isfinite(aspect)) return fallback();
+  // An unstable focal (nearly fronto-parallel view) is not worth trusting, nor one no camera
+  // has: phone and compact lenses span about 0.6 (ultra-wide aside) to 2.2 (3x tele) times
+  // the image's long side. Out of that range the quad's corners, not the lens, speak (a
+  // corner a few pixels off gave 0.45 x and a sheet 12 % too long).
+  const double long_side = 2 * std::max(pp.x, pp.y);
+  if (f < 0.6 * long_side || f > 2.2 * long_side || !std::isfinite(aspect)) return fallback();
   *focal = f;
   return aspect;
 }

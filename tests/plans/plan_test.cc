@@ -367,6 +367,30 @@ TEST(PlanStages, EmptyRoomsAreNoCourtyardsForTheFootprintMatch) {
 
 // The whole pipeline on generated worlds: regression floors well below the targets of the
 // issue; docs/plan.md holds the measured figures.
+// Worlds that once went wrong, each for a reason of its own (regression floors, far below
+// what they score now): 13, a scale-bar label misread five times too long, fitted to a small
+// neighbour; 14, a sheet whose side edges were not traced, rectified 8 % too long from an
+// implausible focal length; 15, a scale bar closed into the plan region, unseen.
+TEST(PlanPipeline, WorldsThatOnceWentWrong) {
+  for (const auto& [seed, min_recall] : std::vector<std::pair<uint64_t, double>>{{13, 0.5}, {14, 0.8}, {15, 0.6}}) {
+    samples::WorldOptions wo;
+    wo.seed = seed;
+    const samples::World w = samples::GenerateWorld(wo);
+    const OsmData osm = ReadOsmFromString(w.osm_xml, "n.osm");
+    PlanOptions opt;
+    opt.storey = w.plan_storey;
+    Report report;
+    const PlanResult r = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report);
+    ASSERT_TRUE(r.georeferenced) << seed;
+    EXPECT_EQ(r.osm_building, w.osm_building_key) << seed;
+    EvalOptions eo;
+    eo.predicted_storeys_only = true;
+    const EvalResult e = Evaluate(w.building, r.building, eo);
+    EXPECT_GT(e.spaces.recall, min_recall) << seed;
+    EXPECT_LT(e.boundary_rms_m, 0.4) << seed;
+  }
+}
+
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
   samples::WorldOptions wo;
   wo.seed = 5;
