@@ -210,7 +210,8 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     const double outer_area = cv::contourArea(pr.outline);
     for (size_t i = 0; i < cs.size(); ++i) {
       if (hier[i][3] != int(best) || cv::contourArea(cs[i]) < 0.03 * outer_area) continue;
-      const cv::Rect bb = cv::boundingRect(cs[i]) & cv::Rect(0, 0, e.dark.cols, e.dark.rows);
+      // (Padded: the erosion must take the contour's own pixels, next to the walls, off.)
+      const cv::Rect bb = (cv::boundingRect(cs[i]) - cv::Point(4, 4) + cv::Size(8, 8)) & cv::Rect(0, 0, e.dark.cols, e.dark.rows);
       cv::Mat1b m = cv::Mat1b::zeros(bb.size());
       cv::drawContours(m, cs, int(i), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -bb.tl());
       cv::erode(m, m, cv::Mat(), cv::Point(-1, -1), 3);

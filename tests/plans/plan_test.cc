@@ -345,6 +345,30 @@ TEST(PlanStages, ThinAppendageIsNoPartOfTheOutline) {
   EXPECT_GT(bb.br().x, 1490);
 }
 
+TEST(PlanStages, EmptyCourtyardIsAHoleOfTheRegion) {
+  // A ring of rooms around an empty courtyard: the region's outline has it as a hole.
+  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(300, 200, 1400, 900), k, 14);
+  cv::rectangle(img, cv::Rect(600, 450, 800, 400), k, 14);
+  for (int x = 450; x < 1700; x += 250) cv::line(img, cv::Point(x, 200), cv::Point(x, 450), k, 5);
+  for (int x = 450; x < 1700; x += 250) cv::line(img, cv::Point(x, 850), cv::Point(x, 1100), k, 5);
+  cv::line(img, cv::Point(300, 650), cv::Point(600, 650), k, 5);
+  cv::line(img, cv::Point(1400, 650), cv::Point(1700, 650), k, 5);
+  // Labelled rooms (a room drawn empty is a hole too: the match weighs both readings).
+  for (int x = 340; x < 1700; x += 250)
+    for (int y : {330, 980}) cv::putText(img, "R12", cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 1.2, k, 3);
+  for (int y : {560, 760})
+    for (int x : {360, 1460}) cv::putText(img, "R12", cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 1.2, k, 3);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  ASSERT_EQ(region.holes.size(), 1u);
+  const cv::Rect h = cv::boundingRect(region.holes[0]);
+  EXPECT_NEAR(h.width, 786, 12);
+  EXPECT_NEAR(h.height, 386, 12);
+}
+
 TEST(PlanStages, EmptyRoomsAreNoCourtyardsForTheFootprintMatch) {
   // The plan outline with two empty holes (rooms drawn without labels look so): matched to a
   // footprint without courtyards, the fit counts without them.
