@@ -272,13 +272,19 @@ TEST(PlanPipeline, CourtyardWithWindowsIsOutside) {
   }
 }
 
+// A sheet with a two-room building: a 1200 x 800 px outer wall, one partition.
+cv::Mat3b TwoRoomSheet() {
+  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  cv::rectangle(img, cv::Rect(300, 200, 1200, 800), cv::Scalar(0, 0, 0), 14);
+  cv::line(img, cv::Point(900, 200), cv::Point(900, 1000), cv::Scalar(0, 0, 0), 6);
+  return img;
+}
+
 TEST(PlanStages, ScaleBarWithAnOpenSegmentIsMeasuredToItsEnd) {
   // "0 ---- 10 m": a filled segment and an open one drawn only in a light outline (as small
   // drawings leave it). The bar is the two together: 120 px for 10 m.
-  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  cv::Mat3b img = TwoRoomSheet();
   const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(300, 200, 1200, 800), k, 14);
-  cv::line(img, cv::Point(900, 200), cv::Point(900, 1000), k, 6);
   cv::rectangle(img, cv::Rect(200, 1200, 60, 8), k, cv::FILLED);
   cv::rectangle(img, cv::Rect(260, 1200, 60, 8), cv::Scalar(120, 120, 120), 1);
   cv::putText(img, "0", cv::Point(192, 1185), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
@@ -293,10 +299,8 @@ TEST(PlanStages, ScaleBarDrawnAgainstThePlanIsTakenOutOfItsRegion) {
   // The bar and its labels some 40 px below the outer wall: the region (closed over gaps of
   // about a metre) takes them in. The bar is still found, and the region found again without
   // it ends at the wall.
-  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  cv::Mat3b img = TwoRoomSheet();
   const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(300, 200, 1200, 800), k, 14);
-  cv::line(img, cv::Point(900, 200), cv::Point(900, 1000), k, 6);
   cv::rectangle(img, cv::Rect(320, 1040, 120, 9), k, cv::FILLED);
   cv::rectangle(img, cv::Rect(440, 1040, 120, 9), k, 2);
   cv::putText(img, "0", cv::Point(312, 1032), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
@@ -332,10 +336,8 @@ TEST(PlanStages, WallPiecesInsideThePlanAreNoScaleBar) {
 TEST(PlanStages, ThinAppendageIsNoPartOfTheOutline) {
   // A "you are here" text whose blurred rim joins the outer wall: a thin strip of ink running
   // 150 px out of the building. The outline ends at the wall.
-  cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
+  cv::Mat3b img = TwoRoomSheet();
   const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(300, 200, 1200, 800), k, 14);
-  cv::line(img, cv::Point(900, 200), cv::Point(900, 1000), k, 6);
   for (int x = 1507; x < 1660; x += 12) cv::rectangle(img, cv::Rect(x, 400, 9, 12), k, 2);
   cv::line(img, cv::Point(1500, 406), cv::Point(1660, 406), k, 1);
   ExtractOptions opt;
