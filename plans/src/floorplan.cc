@@ -112,6 +112,18 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   return e;
 }
 
+namespace {
+// The largest outer contour of a mask (empty when there is none).
+std::vector<cv::Point> LargestContour(const cv::Mat1b& mask, cv::Point offset = {}) {
+  std::vector<std::vector<cv::Point>> cs;
+  cv::findContours(mask, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, offset);
+  size_t best = 0;
+  for (size_t i = 1; i < cs.size(); ++i)
+    if (cv::contourArea(cs[i]) > cv::contourArea(cs[best])) best = i;
+  return cs.empty() ? std::vector<cv::Point>{} : cs[best];
+}
+}  // namespace
+
 PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   opt.Check();
   PlanRegion pr;
@@ -194,16 +206,15 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
       // Thin appendages are no part of the building: the blurred rim of a red "you are here"
       // text joined to the wall by its pin, a label run into the outer wall. An opening of the
       // filled outline by about a metre takes them off (a notch of the footprint is wider).
+      // (On the outline's box, padded by more than the kernel: the same result as on the
+      // whole sheet for a fraction of the work.)
       const int ko = std::clamp(int(1.2 * pr.px_per_m_estimate), int(0.008 * long_side), int(0.02 * long_side)) | 1;
-      cv::Mat1b fill = cv::Mat1b::zeros(closed.size());
-      cv::drawContours(fill, cs, int(best), 255, cv::FILLED);
+      const cv::Rect ob = cv::boundingRect(pr.outline) - cv::Point(ko, ko) + cv::Size(2 * ko, 2 * ko);
+      cv::Mat1b fill = cv::Mat1b::zeros(ob.size());
+      cv::drawContours(fill, cs, int(best), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -ob.tl());
       cv::morphologyEx(fill, fill, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(ko, ko)));
-      std::vector<std::vector<cv::Point>> os;
-      cv::findContours(fill, os, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-      size_t big = 0;
-      for (size_t i = 1; i < os.size(); ++i)
-        if (cv::contourArea(os[i]) > cv::contourArea(os[big])) big = i;
-      if (!os.empty() && cv::contourArea(os[big]) > 0.9 * cv::contourArea(pr.outline)) pr.outline = os[big];
+      const std::vector<cv::Point> opened = LargestContour(fill, ob.tl());
+      if (!opened.empty() && cv::contourArea(opened) > 0.9 * cv::contourArea(pr.outline)) pr.outline = opened;
     }
     // Courtyards: large holes with (almost) no ink inside. A room drawn empty (no label: CAD
     // sheets) is such a hole too; the footprint match weighs both readings (match.cc).
@@ -374,15 +385,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::Mat1b closed;
   cv::morphologyEx(walls, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kc, kc)));
   {
-    std::vector<std::vector<cv::Point>> cs;
-    cv::findContours(closed, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-    size_t best = 0;
-    for (size_t i = 0; i < cs.size(); ++i)
-      if (cv::contourArea(cs[i]) > cv::contourArea(cs[best])) best = i;
-    if (cs.empty()) throw InputError("no building outline found on the sheet");
-    fp.outline = cs[best];
+    fp.outline = LargestContour(closed);
+    if (fp.outline.empty()) throw InputError("no building outline found on the sheet");
     fp.inside = cv::Mat1b::zeros(walls.size());
-    cv::drawContours(fp.inside, cs, int(best), 255, cv::FILLED);
+    cv::drawContours(fp.inside, std::vector<std::vector<cv::Point>>{fp.outline}, 0, 255, cv::FILLED);
   }
 
   // Bridging, first along the drawing's axes: a gap shorter than the limit between two wall

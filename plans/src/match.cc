@@ -146,6 +146,8 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
     }
     const Polygon& Q = parts[big];
     if (Area(Q) < 4) continue;
+    double qa = 0;  // the footprint's area, all parts
+    for (const auto& q : parts) qa += Area(q);
     const std::vector<Vec2> qs = Sample(Q.outer, 300);
     double local_best = -1;
     Match m;
@@ -196,11 +198,8 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
       for (int with_holes = 0; with_holes <= (Pp.holes.empty() ? 0 : 1); ++with_holes) {
         if (with_holes)
           for (const auto& h : Pp.holes) Pt.holes.push_back(ApplyRing(h, scale, angle, t));
-        double inter = 0, qa = 0;
-        for (const auto& q : parts) {
-          inter += IntersectionArea(Pt, q);
-          qa += Area(q);
-        }
+        double inter = 0;
+        for (const auto& q : parts) inter += IntersectionArea(Pt, q);
         iou = std::max(iou, inter / (Area(Pt) + qa - inter));
       }
       const double px_per_m = 1.0 / scale;

@@ -393,6 +393,13 @@ TEST(PlanStages, EmptyRoomsAreNoCourtyardsForTheFootprintMatch) {
 
 // The whole pipeline on generated worlds: regression floors well below the targets of the
 // issue; docs/plan.md holds the measured figures.
+// A plan model scored against the true storey the plan shows.
+EvalResult ScoreAgainstItsStorey(const samples::World& w, const PlanResult& r) {
+  EvalOptions eo;
+  eo.predicted_storeys_only = true;
+  return Evaluate(w.building, r.building, eo);
+}
+
 // Worlds that once went wrong, each for a reason of its own (regression floors, far below
 // what they score now): 13, a scale-bar label misread five times too long, fitted to a small
 // neighbour; 14, a sheet whose side edges were not traced, rectified 8 % too long from an
@@ -409,9 +416,7 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
     const PlanResult r = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report);
     ASSERT_TRUE(r.georeferenced) << seed;
     EXPECT_EQ(r.osm_building, w.osm_building_key) << seed;
-    EvalOptions eo;
-    eo.predicted_storeys_only = true;
-    const EvalResult e = Evaluate(w.building, r.building, eo);
+    const EvalResult e = ScoreAgainstItsStorey(w, r);
     EXPECT_GT(e.spaces.recall, min_recall) << seed;
     EXPECT_LT(e.boundary_rms_m, 0.4) << seed;
   }
@@ -429,9 +434,7 @@ TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
   const PlanResult r = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report);
   ASSERT_TRUE(r.georeferenced);
   EXPECT_EQ(r.osm_building, w.osm_building_key);
-  EvalOptions eo;
-  eo.predicted_storeys_only = true;
-  const EvalResult e = Evaluate(w.building, r.building, eo);
+  const EvalResult e = ScoreAgainstItsStorey(w, r);
   EXPECT_LT(e.centroid_error_m, 0.5);
   EXPECT_LT(e.rotation_error_deg, 1.0);
   EXPECT_GT(e.spaces.recall, 0.6);
