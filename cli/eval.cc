@@ -135,8 +135,14 @@ struct Mean {
 struct Agg {
   int worlds = 0;
   Mean recall, precision, miou, kind, ref, brms, cerr, rerr, herr, drec, dprec, gen, pred, eval;
+  int true_spaces = 0, merged = 0, split = 0, poor = 0, absent = 0;
   void Add(const Row& w) {
     ++worlds;
+    true_spaces += w.r.spaces.true_count;
+    merged += w.r.spaces.missed_merged;
+    split += w.r.spaces.missed_split;
+    poor += w.r.spaces.missed_poor;
+    absent += w.r.spaces.missed_absent;
     recall.Add(w.r.spaces.recall);
     precision.Add(w.r.spaces.precision);
     miou.Add(w.r.spaces.mean_iou);
@@ -158,7 +164,8 @@ struct Agg {
             {"kind_accuracy", n(kind)}, {"ref_accuracy", n(ref)}, {"boundary_rms_m", n(brms)},
             {"centroid_error_m", n(cerr)}, {"rotation_error_deg", n(rerr)}, {"storey_height_error_m", n(herr)},
             {"door_recall", n(drec)}, {"door_precision", n(dprec)}, {"generate_ms", n(gen)},
-            {"predict_ms", n(pred)}, {"evaluate_ms", n(eval)}};
+            {"predict_ms", n(pred)}, {"evaluate_ms", n(eval)}, {"true_spaces", true_spaces},
+            {"missed", {{"merged", merged}, {"split", split}, {"poor", poor}, {"absent", absent}}}};
   }
 };
 
@@ -177,6 +184,14 @@ void PrintTable(const std::map<std::string, Agg>& by_style, const Agg& all) {
   };
   for (const auto& [s, a] : by_style) line(s, a);
   line("all", all);
+  std::cout << "\nmissed true spaces (merged into a larger space / split / one poor overlap / absent):\n";
+  auto missed = [](const std::string& name, const Agg& a) {
+    std::cout << std::left << std::setw(8) << name << std::right << std::setw(7) << a.true_spaces << " true  "
+              << std::setw(5) << a.merged << std::setw(6) << a.split << std::setw(6) << a.poor << std::setw(6)
+              << a.absent << "\n";
+  };
+  for (const auto& [s, a] : by_style) missed(s, a);
+  missed("all", all);
 }
 
 }  // namespace

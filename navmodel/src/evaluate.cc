@@ -190,6 +190,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
       if (report)
         report->Add(Code::kEvalStoreyUnmatched, Severity::kWarning, "eval",
                     "storey:" + std::to_string(ts.index), "no predicted storey with this index");
+      res.spaces.missed_absent += int(ts.spaces.size());
       // Every boundary sample of this storey is at the cap.
       for (const auto& sp : ts.spaces)
         ForEachEdge(sp.polygon, [&](const Vec2& a, const Vec2& b) {
@@ -231,11 +232,33 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
     for (size_t i = 0; i < nt; ++i)
       for (size_t j = 0; j < np; ++j) cost[i][j] = 1.0 - iou[i][j];
     const auto assign = HungarianAssign(cost);
+    // Intersection areas from the IoU and the two areas: I = IoU (A + B) / (1 + IoU).
+    std::vector<double> ta(nt), pa(np);
+    for (size_t i = 0; i < nt; ++i) ta[i] = Area(ts.spaces[i].polygon);
+    for (size_t j = 0; j < np; ++j) pa[j] = pp[j].outer.empty() ? 0.0 : Area(pp[j]);
+    auto inter = [&](size_t i, size_t j) { return iou[i][j] * (ta[i] + pa[j]) / (1.0 + iou[i][j]); };
     for (size_t i = 0; i < nt; ++i) {
       const int j = i < assign.size() ? assign[i] : -1;
       const double v = j >= 0 ? iou[i][size_t(j)] : 0;
       iou_sum += v;
       const bool matched = j >= 0 && v >= opt.iou_threshold;
+      if (!matched) {
+        bool merged = false, poor = false;
+        int inside = 0;
+        for (size_t q = 0; q < np; ++q) {
+          if (iou[i][q] <= 0) continue;
+          const double a = inter(i, q);
+          if (a >= 0.5 * ta[i])
+            for (size_t k = 0; k < nt && !merged; ++k)
+              merged = k != i && iou[k][q] > 0 && inter(k, q) >= 0.5 * ta[k];
+          if (pa[q] > 0 && a >= 0.5 * pa[q]) ++inside;
+          if (iou[i][q] >= 0.25) poor = true;
+        }
+        if (merged) ++res.spaces.missed_merged;
+        else if (inside >= 2) ++res.spaces.missed_split;
+        else if (poor) ++res.spaces.missed_poor;
+        else ++res.spaces.missed_absent;
+      }
       if (matched) {
         ++res.spaces.matched;
         const Space& t = ts.spaces[i];
@@ -354,7 +377,9 @@ std::string EvalResultToJson(const EvalResult& r) {
         {"mean_iou", num(r.spaces.mean_iou)},
         {"kind_accuracy", num(r.spaces.kind_accuracy)},
         {"true_with_ref", r.spaces.true_with_ref},
-        {"ref_accuracy", num(r.spaces.ref_accuracy)}}},
+        {"ref_accuracy", num(r.spaces.ref_accuracy)},
+        {"missed", {{"merged", r.spaces.missed_merged}, {"split", r.spaces.missed_split},
+                    {"poor", r.spaces.missed_poor}, {"absent", r.spaces.missed_absent}}}}},
       {"boundary_rms_m", num(r.boundary_rms_m)},
       {"georeferenced", r.georeferenced},
       {"centroid_error_m", num(r.centroid_error_m)},

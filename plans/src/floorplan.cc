@@ -234,34 +234,64 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
 
 namespace {
 
-// Signs that hang over walls: compact, nearly filled colour blobs of 0.25-1.5 m (route lines
-// and arrows are long or sparse and are left out: an arrow pointing at a door would otherwise
-// tie the room's label to the wall network).
-cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Rect& box, double s) {
+// Signs that hang over walls: compact, nearly filled colour blobs of 0.25-1.5 m, or up to 1 %
+// of the sheet (route lines and arrows are long or sparse and are left out: an arrow pointing
+// at a door would otherwise tie the room's label to the wall network). Each hue is looked at
+// alone: a red fire sign on the green route line along a corridor wall is one colour blob,
+// and no compact one.
+cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Mat3b& hsv, int min_saturation, const cv::Rect& box, double s) {
   cv::Mat1b out = cv::Mat1b::zeros(colour.size());
-  // Pictograms leave holes in a sign: fill them; then open away the route lines (narrower
-  // than a sign) that touch it.
-  cv::Mat1b filled = colour(box).clone();
-  {
-    std::vector<std::vector<cv::Point>> cs;
-    cv::findContours(filled.clone(), cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-    cv::drawContours(filled, cs, -1, 255, cv::FILLED);
-    const int k = std::max(9, int(std::lround(0.4 * s))) | 1;
-    cv::morphologyEx(filled, filled, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+  cv::Mat1b hue_class = cv::Mat1b::zeros(box.size());  // 1 red, 2 yellow, 3 green, 4 blue
+  for (int y = 0; y < box.height; ++y) {
+    const uchar* c = colour.ptr<uchar>(box.y + y) + box.x;
+    const cv::Vec3b* h = hsv.ptr<cv::Vec3b>(box.y + y) + box.x;
+    uchar* o = hue_class.ptr<uchar>(y);
+    for (int x = 0; x < box.width; ++x) {
+      // The colour mask reaches past the colour (its blurred rim); the rim takes the hue
+      // of its colour below, the neutral paper's hue means nothing.
+      if (!c[x] || h[x][1] < min_saturation) continue;
+      const int hu = h[x][0];
+      o[x] = hu < 12 || hu >= 160 ? 1 : hu < 35 ? 2 : hu < 90 ? 3 : 4;
+    }
   }
-  cv::Mat1i l, st;
-  cv::Mat c;
-  const int n = cv::connectedComponentsWithStats(filled, l, st, c, 8, CV_32S);
-  std::vector<uchar> sign(size_t(n), 0);
-  for (int i = 1; i < n; ++i) {
-    const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
-    const double fill = double(st(i, cv::CC_STAT_AREA)) / (double(w) * h);
-    sign[size_t(i)] = std::max(w, h) <= 1.5 * s && std::min(w, h) >= 0.25 * s && std::max(w, h) <= 1.6 * std::min(w, h) &&
-                      fill > 0.6;
+  // Signs are printed at a size on paper, not in metres: on a plan drawn small a sign
+  // covers more than 1.5 m.
+  const double max_side = std::max(1.5 * s, 0.011 * std::max(colour.cols, colour.rows));
+  const int k = std::max(9, int(std::lround(0.4 * s))) | 1;
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
+  const cv::Mat close_kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+  for (int cls = 1; cls <= 4; ++cls) {
+    // Pictograms leave holes in a sign: fill them; then open away the route lines (narrower
+    // than a sign) that touch it.
+    cv::Mat1b filled = hue_class == cls;
+    if (cv::countNonZero(filled) == 0) continue;
+    cv::dilate(filled, filled, close_kernel);
+    filled &= colour(box);
+    {
+      // A pictogram that reaches the sign's rim leaves a notch: close it first.
+      cv::Mat1b sealed;
+      cv::morphologyEx(filled, sealed, cv::MORPH_CLOSE, close_kernel);
+      std::vector<std::vector<cv::Point>> cs;
+      cv::findContours(sealed, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+      cv::drawContours(filled, cs, -1, 255, cv::FILLED);
+      cv::morphologyEx(filled, filled, cv::MORPH_OPEN, kernel);
+    }
+    cv::Mat1i l, st;
+    cv::Mat c;
+    const int n = cv::connectedComponentsWithStats(filled, l, st, c, 8, CV_32S);
+    std::vector<uchar> sign(size_t(n), 0);
+    for (int i = 1; i < n; ++i) {
+      const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
+      const double fill = double(st(i, cv::CC_STAT_AREA)) / (double(w) * h);
+      // The colour mask holds a 2 px rim around the colour: the sign is 4 px smaller.
+      const int sw = w - 4, sh = h - 4;
+      sign[size_t(i)] = std::max(sw, sh) <= max_side && std::min(sw, sh) >= 0.25 * s &&
+                        std::max(w, h) <= 1.6 * std::min(w, h) && fill > 0.6;
+    }
+    for (int y = 0; y < l.rows; ++y)
+      for (int x = 0; x < l.cols; ++x)
+        if (sign[size_t(l(y, x))]) out(box.y + y, box.x + x) = 255;
   }
-  for (int y = 0; y < l.rows; ++y)
-    for (int x = 0; x < l.cols; ++x)
-      if (sign[size_t(l(y, x))]) out(box.y + y, box.x + x) = 255;
   return out;
 }
 
@@ -374,7 +404,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::Mat1f dt;
   // Walls: the wall network and the wall pieces that continue it (see WallNetwork).
   const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
-  const cv::Mat1b signs = SignBlobs(e.colour, pr.box, s);
+  const cv::Mat1b signs = SignBlobs(e.colour, e.hsv, int(opt.colour_saturation_min * 255), pr.box, s);
   const cv::Mat1b walls = WallNetwork(raw, signs, pr.box, s, max_gap_px, ext_px);
   cv::distanceTransform(walls, dt, cv::DIST_L2, 3);
 

@@ -111,6 +111,35 @@ TEST(Evaluate, HalfTheRoomsGiveHalfTheRecall) {
   EXPECT_NEAR(r.spaces.mean_iou, 0.5, 1e-9);
 }
 
+TEST(Evaluate, MissedSpacesAreToldApartByHowTheyWereMissed) {
+  // Per storey: r1 and r2 merged into one space, the corridor split in two halves.
+  const Building t = test::TwoRoomBuilding();
+  Building p = t;
+  for (auto& s : p.storeys) {
+    s.spaces.clear();
+    s.spaces.push_back({"m", SpaceKind::kRoom, {test::Rect(0, 0, 10, 4.9), {}}, "", "", -1, {}, {}});
+    s.spaces.push_back({"c1", SpaceKind::kCorridor, {test::Rect(0, 5.1, 4.9, 8), {}}, "", "", -1, {}, {}});
+    s.spaces.push_back({"c2", SpaceKind::kCorridor, {test::Rect(5.1, 5.1, 10, 8), {}}, "", "", -1, {}, {}});
+  }
+  EvalResult r = Evaluate(t, p);
+  EXPECT_EQ(r.spaces.matched, 0);
+  EXPECT_EQ(r.spaces.missed_merged, 4);
+  EXPECT_EQ(r.spaces.missed_split, 2);
+  EXPECT_EQ(r.spaces.missed_poor + r.spaces.missed_absent, 0);
+  // A room 40 % off its place overlaps poorly; a storey without spaces misses all of them.
+  for (auto& s : p.storeys) {
+    s.spaces.clear();
+    s.spaces.push_back({"r1", SpaceKind::kRoom, {test::Rect(0, 0, 4.9, 4.9), {}}, "", "", -1, {}, {}});
+    s.spaces.push_back({"r2", SpaceKind::kStairs, {test::Rect(7.1, 0, 12, 4.9), {}}, "", "", -1, {}, {}});
+  }
+  p.storeys.pop_back();
+  r = Evaluate(t, p);
+  EXPECT_EQ(r.spaces.matched, 1);
+  EXPECT_EQ(r.spaces.missed_poor, 1);
+  EXPECT_EQ(r.spaces.missed_absent, 1 + 3);
+  EXPECT_EQ(r.spaces.missed_merged + r.spaces.missed_split, 0);
+}
+
 TEST(Evaluate, EmptyAndGarbageScoreZeroWithoutCrashing) {
   const Building t = test::TwoRoomBuilding();
   Building empty;

@@ -232,6 +232,32 @@ TEST(PlanStages, WallPieceBetweenADoorAndASignIsKept) {
   EXPECT_TRUE(door) << "the gap between the wall and the piece is a door";
 }
 
+TEST(PlanStages, RedSignOnTheGreenRouteLineHidesAWallBesideADoor) {
+  // A plan drawn small (20 px/m): the corridor wall has a 1.2 m door and, right beside it, a
+  // fire sign printed at its paper size (1.6 m here) over the wall, its pictogram reaching the
+  // rim, standing on the green route line; a green arrow runs through the door. The door and
+  // the sign together are wider than any door: only when the sign is known as a sign is the
+  // gap a door, and the room is not merged into the corridor.
+  cv::Mat3b img(900, 3000, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0), red(30, 30, 220), green(60, 160, 30), white(250, 250, 250);
+  cv::rectangle(img, cv::Rect(100, 100, 2800, 700), k, 12);
+  cv::line(img, cv::Point(100, 450), cv::Point(1000, 450), k, 4);
+  cv::line(img, cv::Point(1056, 450), cv::Point(2900, 450), k, 4);
+  cv::line(img, cv::Point(1500, 100), cv::Point(1500, 450), k, 4);
+  cv::rectangle(img, cv::Rect(200, 466, 2600, 10), green, cv::FILLED);  // the route line
+  cv::rectangle(img, cv::Rect(1024, 434, 32, 32), red, cv::FILLED);     // the sign
+  cv::circle(img, cv::Point(1040, 450), 9, white, cv::FILLED);          // its pictogram...
+  cv::rectangle(img, cv::Rect(1045, 449, 11, 3), white, cv::FILLED);    // ...reaching the rim
+  cv::line(img, cv::Point(1012, 330), cv::Point(1012, 462), green, 5);  // an arrow through the door
+  const std::vector<cv::Point> head = {{1002, 440}, {1022, 440}, {1012, 462}};
+  cv::fillConvexPoly(img, head, green);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 20.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 3u) << "two rooms and the corridor";
+}
+
 TEST(PlanStages, NarrowCorridorBetweenParallelWallsStaysOpen) {
   // Two walls 1.2 m apart (less than the longest door gap bridged) enclose a corridor: gap
   // bridging along the walls must not fill the space between them.

@@ -32,6 +32,11 @@ struct SpaceMetrics {
   double kind_accuracy = 0; ///< over matched pairs; NaN when none matched
   int true_with_ref = 0;
   double ref_accuracy = 0;  ///< over true spaces with a ref; NaN when none has one
+  /// Why the unmatched true spaces were missed (they sum to true_count - matched):
+  int missed_merged = 0;  ///< half of it lies in a predicted space that also holds half of another true space
+  int missed_split = 0;   ///< two or more predicted spaces lie mostly inside it
+  int missed_poor = 0;    ///< one predicted space overlaps it, at 0.25 <= IoU < threshold
+  int missed_absent = 0;  ///< nothing of the above: not found, or lost with the storey
 };
 
 struct DoorMetrics {
