@@ -18,6 +18,7 @@ namespace indoorkit {
 void ExtractOptions::Check() const {
   IK_CHECK(dark_threshold > 0 && dark_threshold < 1);
   IK_CHECK(line_dip > 0 && line_dip < 1);
+  IK_CHECK(hairline_dip > 0 && hairline_dip <= line_dip);
   IK_CHECK(colour_saturation_min > 0 && colour_saturation_min < 1);
   IK_CHECK_GT(exterior_wall_m, 0);
   IK_CHECK_GT(max_bridge_gap_m, 0);
@@ -28,6 +29,71 @@ void ExtractOptions::Check() const {
 }  // namespace indoorkit
 
 namespace indoorkit::plans {
+
+namespace {
+// Hairlines that blur leaves only 1-3 % below the paper (about 4 grey levels): averaged over
+// 31 px along an axis they still dip clearly, but so do the horizontal strokes of glyphs,
+// smeared into streaks as long as the window. A line is dark at nearly every pixel along
+// it, a streak only where its glyph is: a response counts when, at 70 % of its length, the
+// line's row (3 px averaged) lies below the rows 3 px to either side.
+cv::Mat1b Hairlines(const cv::Mat1b& gray, double dip) {
+  constexpr int kAlong = 31, kAcross = 9, kMinLength = 24;
+  cv::Mat1b out = cv::Mat1b::zeros(gray.size());
+  if (gray.rows < 2 * kAcross || gray.cols < 2 * kAcross) return out;
+  const int thr = std::max(2, int(std::lround(dip * 255)));
+  for (int axis = 0; axis < 2; ++axis) {
+    // Work on rows: the vertical axis is the transposed image.
+    cv::Mat1b g;
+    if (axis == 0) g = gray; else cv::transpose(gray, g);
+    cv::Mat1b sm, cl, g3;
+    cv::blur(g, sm, cv::Size(kAlong, 1));
+    cv::morphologyEx(sm, cl, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, kAcross)));
+    cv::Mat1b r = (cl - sm) >= thr;
+    cv::Mat1b wide;
+    cv::morphologyEx(r, wide, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, 7)));
+    r &= ~wide;
+    cv::blur(g, g3, cv::Size(3, 1));
+    cv::Mat1i lab, st;
+    cv::Mat cen;
+    const int n = cv::connectedComponentsWithStats(r, lab, st, cen, 8, CV_32S);
+    cv::Mat1b keep = cv::Mat1b::zeros(g.size());
+    for (int i = 1; i < n; ++i) {
+      const int x0 = st(i, cv::CC_STAT_LEFT), y0 = st(i, cv::CC_STAT_TOP);
+      const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
+      if (w < kMinLength || h > 5 || y0 < 3 || y0 + h + 3 > g.rows) continue;
+      // Per column: the component's darkest row, compared with the rows 3 px away.
+      std::vector<int> row(size_t(w), -1);
+      std::vector<uchar> is_dark(size_t(w), 0);
+      int dark = 0, cols = 0;
+      for (int x = x0; x < x0 + w; ++x) {
+        int best_y = -1;
+        for (int y = y0; y < y0 + h; ++y)
+          if (lab(y, x) == i && (best_y < 0 || g3(y, x) < g3(best_y, x))) best_y = y;
+        if (best_y < 0) continue;
+        ++cols;
+        row[size_t(x - x0)] = best_y;
+        is_dark[size_t(x - x0)] = g3(best_y, x) < std::min(g3(best_y - 3, x), g3(best_y + 3, x));
+        dark += is_dark[size_t(x - x0)];
+      }
+      if (cols < kMinLength || dark < 0.7 * cols) continue;
+      // The window smears a line half its length past the line's ends (into the corridor a
+      // partition stops at): only the stretches dark at 5 of 7 columns are kept.
+      for (int x = 0; x < w; ++x) {
+        int d = 0;
+        for (int k = std::max(0, x - 3); k <= std::min(w - 1, x + 3); ++k) d += is_dark[size_t(k)];
+        if (d >= 5 && row[size_t(x)] >= 0) keep(row[size_t(x)], x0 + x) = 255;
+      }
+    }
+    if (axis == 0) out |= keep;
+    else {
+      cv::Mat1b kt;
+      cv::transpose(keep, kt);
+      out |= kt;
+    }
+  }
+  return out;
+}
+}  // namespace
 
 Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   opt.Check();
@@ -400,7 +466,25 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   fp.px_per_m_estimate = pr.px_per_m_estimate;
   const double s = px_per_m > 0 ? px_per_m : pr.px_per_m_estimate;
   const double ext_px = std::max(3.0, std::min(pr.exterior_wall_px, 0.6 * s));
-  const cv::Mat1b& raw = pr.raw;
+  // Hairline partitions too faint for the enhancement's line test (plans drawn small or
+  // pale): looked for on the plan only, they take part as faint ink (they separate spaces,
+  // they close no door).
+  cv::Mat1b hair = cv::Mat1b::zeros(e.gray.size());
+  Hairlines(e.gray(pr.box), opt.hairline_dip).copyTo(hair(pr.box));
+  {
+    cv::Mat1b plan = pr.region.clone();  // the region is closed ink: its rooms' middles are not in it
+    if (!pr.outline.empty()) cv::drawContours(plan, std::vector<std::vector<cv::Point>>{pr.outline}, 0, 255, cv::FILLED);
+    hair &= plan & ~pr.raw & ~e.colour;
+  }
+  cv::Mat1b raw = pr.raw | hair;
+  if (cv::countNonZero(hair)) {
+    // As the enhancement does for its ink: 1-pixel breaks healed (a hairline meets its wall).
+    cv::Mat1b healed;
+    cv::morphologyEx(raw, healed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+    hair |= healed & ~pr.raw & ~e.colour;
+    raw = pr.raw | hair;
+  }
+  const cv::Mat1b faint = e.faint | hair;
   cv::Mat1f dt;
   // Walls: the wall network and the wall pieces that continue it (see WallNetwork).
   const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
@@ -436,7 +520,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     const int max_total = max_gap_px + int(std::lround(1.5 * s));  // plus a sign hung over the wall
     // Runs of solid wall: a door drawn only faintly across its opening (an outline, a
     // threshold line) is a gap between them too.
-    const cv::Mat1b solid_walls = walls & ~e.faint;
+    const cv::Mat1b solid_walls = walls & ~faint;
     cv::Mat1b st;
     cv::transpose(signs, st);
     auto bridge = [&](const cv::Mat1b& w, int run, cv::Mat1b* bh, cv::Mat1b* bv) {
@@ -546,12 +630,15 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // the free space so that the staircase is one space.
   cv::Mat1b stair_free = cv::Mat1b::zeros(walls.size());
   {
+    // Treads are drawn as lines, not hairlines: a hairline the enhancement could not see
+    // (partitions drawn pale) is no tread evidence, and false flights re-scale the plan.
+    const cv::Mat1b tread_ink = walls & ~hair;
     // Candidate flights: ink closed across gaps a little wider than a tread.
     const int kt = std::max(3, int(std::lround(0.45 * s)));
     cv::Mat1b flights_h, flights_v;
-    cv::morphologyEx(walls, flights_h, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kt, 1)));
-    cv::morphologyEx(walls, flights_v, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, kt)));
-    const cv::Mat1b flights = (flights_h | flights_v) & ~walls;
+    cv::morphologyEx(tread_ink, flights_h, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kt, 1)));
+    cv::morphologyEx(tread_ink, flights_v, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, kt)));
+    const cv::Mat1b flights = (flights_h | flights_v) & ~tread_ink;
     cv::Mat1i bl, bs;
     cv::Mat bc;
     const int bn = cv::connectedComponentsWithStats(flights, bl, bs, bc, 8, CV_32S);
@@ -561,7 +648,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       const cv::Rect box(bs(i, cv::CC_STAT_LEFT), bs(i, cv::CC_STAT_TOP), bs(i, cv::CC_STAT_WIDTH), bs(i, cv::CC_STAT_HEIGHT));
       if (bs(i, cv::CC_STAT_AREA) < 1.0 * s * s || std::min(box.width, box.height) < 0.6 * s) continue;
       // Profiles of thin ink across both axes; treads give a regular comb on one of them.
-      const cv::Mat1b ink = walls(box) & ~thick_walls(box);
+      const cv::Mat1b ink = tread_ink(box) & ~thick_walls(box);
       int best_lines = 0;
       double best_spacing = 0;
       bool run_x = true;
@@ -645,7 +732,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     for (int y = 0; y < ring.rows; ++y)
       for (int x = 0; x < ring.cols; ++x)
         if (ring(y, x) && walls(pad.y + y, pad.x + x) &&
-            !(e.faint(pad.y + y, pad.x + x) && exterior_band(pad.y + y, pad.x + x))) {
+            !(faint(pad.y + y, pad.x + x) && exterior_band(pad.y + y, pad.x + x))) {
           ring_n += 1;
           thick_px += thick(pad.y + y, pad.x + x) * 2 > 0.7 * ext_px;
         }
@@ -702,6 +789,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::imwrite(d + "/walls.png", walls);
     cv::imwrite(d + "/bridges.png", fp.bridges);
     cv::imwrite(d + "/signs.png", signs);
+    cv::imwrite(d + "/hair.png", hair);
     cv::imwrite(d + "/dark.png", e.dark);
     cv::imwrite(d + "/colour.png", e.colour);
     cv::imwrite(d + "/raw.png", raw);

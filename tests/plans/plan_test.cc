@@ -211,6 +211,46 @@ TEST(PlanStages, FaintHairlinePartitionIsAWall) {
   EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 1u);
 }
 
+TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
+  // A plan drawn small (12 px/m) with camera noise. The partitions above a 1.2 m corridor are
+  // 2 % below the paper (5 grey levels, under the enhancement's faint-line test), those below
+  // it thin grey lines. The rooms are split by both; the corridor they end at is not: the
+  // hairline test averages over 31 px and so smears every line 15 px past its end, from both
+  // sides across the corridor.
+  cv::Mat3f img(500, 1200, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0), pale(236, 236, 236), grey(150, 150, 150);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 300), k, 5);
+  cv::line(img, cv::Point(100, 240), cv::Point(1100, 240), k, 2);
+  cv::line(img, cv::Point(100, 256), cv::Point(1100, 256), k, 2);  // a 14 px (1.2 m) corridor
+  cv::line(img, cv::Point(120, 248), cv::Point(1080, 248), cv::Scalar(60, 160, 30), 3);  // its route line
+  for (int x = 300; x < 1100; x += 200) {
+    cv::line(img, cv::Point(x, 103), cv::Point(x, 239), pale, 1);
+    cv::line(img, cv::Point(x, 257), cv::Point(x, 397), grey, 1);
+  }
+  for (int x = 150; x < 1100; x += 200)
+    for (int y : {175, 335})
+      cv::putText(img, "B12", cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 0.8);
+  cv::Mat3f noise(img.size());
+  cv::RNG rng(5);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 1.5);
+  img += noise;
+  cv::Mat3b photo;
+  img.convertTo(photo, CV_8UC3);
+  ExtractOptions opt;
+  auto spaces = [&](const ExtractOptions& o) {
+    const plans::Enhanced en = plans::Enhance(photo, o);
+    Report r;
+    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, o), 12.0, o, &r);
+    int corridors = 0;
+    for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
+    return std::make_pair(int(fp.spaces.size()), corridors);
+  };
+  EXPECT_EQ(spaces(opt), std::make_pair(11, 1)) << "ten rooms and the corridor";
+  opt.hairline_dip = opt.line_dip;  // the hairline test as weak as the enhancement's
+  EXPECT_EQ(spaces(opt).first, 7) << "without it the upper row of rooms is one space";
+}
+
 TEST(PlanStages, WallPieceBetweenADoorAndASignIsKept) {
   // Corridor wall: ...wall | 1 m door | 0.4 m wall piece | sign over the wall | wall...
   // The short piece touches nothing; it is a wall all the same, and the door is found.

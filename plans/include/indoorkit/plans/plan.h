@@ -36,6 +36,7 @@ struct SheetOptions {
 struct ExtractOptions {
   double dark_threshold = 0.72;        ///< of the paper brightness, after flat-fielding
   double line_dip = 0.035;              ///< faint thin lines: dip below the paper, averaged along an axis
+  double hairline_dip = 0.012;          ///< the faintest: averaged over 31 px, and darker at most of its pixels
   double colour_saturation_min = 0.35; ///< signal colours (symbols, escape routes)
   double exterior_wall_m = 0.4;        ///< prior for the first scale estimate
   double max_bridge_gap_m = 1.75;      ///< door gaps, symbols over walls (headroom for scale error)
