@@ -38,8 +38,11 @@ NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& pr) {
     cv::Point2d c(2.0 * hc[0], 2.0 * hc[1]);
     // The Hough centre is coarse (an N touching the ring pulls it): refit the circle to the
     // ink near it (Kasa's algebraic fit), twice.
-    for (int it = 0; it < 2; ++it) {
-      const double r0 = 2.0 * hc[2];
+    // The band narrows and the radius follows the fit: a glyph touching the ring pulls a
+    // wide band's fit off by more than the ring is thick.
+    double r0 = 2.0 * hc[2];
+    for (int it = 0; it < 4; ++it) {
+      const double tol = it == 0 ? 0.15 : it == 1 ? 0.1 : 0.07;
       double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, sxz = 0, syz = 0, sz = 0, nn = 0;
       const cv::Rect win = cv::Rect(int(c.x - 1.3 * r0), int(c.y - 1.3 * r0), int(2.6 * r0) + 1, int(2.6 * r0) + 1) &
                            cv::Rect(0, 0, ink.cols, ink.rows);
@@ -47,7 +50,7 @@ NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& pr) {
         for (int x = win.x; x < win.br().x; ++x) {
           if (!ink(y, x)) continue;
           const double d = std::hypot(x - c.x, y - c.y);
-          if (std::abs(d - r0) > 0.15 * r0) continue;
+          if (std::abs(d - r0) > tol * r0) continue;
           const double z = double(x) * x + double(y) * y;
           sx += x; sy += y; sxx += double(x) * x; syy += double(y) * y; sxy += double(x) * y;
           sxz += x * z; syz += y * z; sz += z; nn += 1;
@@ -59,10 +62,12 @@ NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& pr) {
       cv::Vec3d sol;
       if (!cv::solve(A, b, sol, cv::DECOMP_SVD)) break;
       c = cv::Point2d(-sol[0] / 2, -sol[1] / 2);
+      const double rr = c.x * c.x + c.y * c.y - sol[2];
+      if (rr > 0) r0 = std::sqrt(rr);
     }
     // The Hough radius is coarse: the ring is the peak of the radial ink profile, its outer
     // edge where the profile falls below half the peak.
-    double r = 2.0 * hc[2], r_out = r;
+    double r = r0, r_out = r;
     {
       std::vector<double> prof(size_t(2 * r) + 2, 0.0);
       for (int k = 0; k < 360; ++k) {
@@ -80,10 +85,12 @@ NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& pr) {
     // The ring: ink all round the circle.
     int on = 0;
     const int samples = 180;
+    // (A ring a little elliptic, from a sheet rectified a few per cent off, still counts.)
+    const double band = std::max(2.0, std::round(0.06 * r));
     for (int k = 0; k < samples; ++k) {
       const double a = 2 * M_PI * k / samples;
       bool hit = false;
-      for (double dr = -2; dr <= 2 && !hit; dr += 1) hit = at(c.x + (r + dr) * std::cos(a), c.y + (r + dr) * std::sin(a));
+      for (double dr = -band; dr <= band && !hit; dr += 1) hit = at(c.x + (r + dr) * std::cos(a), c.y + (r + dr) * std::sin(a));
       on += hit;
     }
     const double coverage = double(on) / samples;
