@@ -163,6 +163,76 @@ double RectangleAspect(const std::vector<cv::Point2d>& q, const cv::Point2d& pp,
   return aspect;
 }
 
+// The sheet inside a frame, in the frame's rectified image: from each side inwards, the
+// first stretch that is paper-bright (92 % of the paper) for 5 px, provided the band outside
+// it is clearly not paper (below 80 %: a vignetted edge of a bare sheet is no frame). Sides
+// are looked at in the middle 60 % of their length, by the median across (plan lines and
+// text are sparse there). The whole image when there is no frame, or when the bands are not
+// of one width.
+cv::Rect PaperInsideFrame(const cv::Mat3b& rect) {
+  const cv::Rect whole(0, 0, rect.cols, rect.rows);
+  if (rect.cols < 100 || rect.rows < 100) return whole;
+  cv::Mat1b g;
+  cv::cvtColor(rect, g, cv::COLOR_BGR2GRAY);
+  std::vector<uchar> centre;
+  for (int y = rect.rows / 4; y < 3 * rect.rows / 4; y += 4)
+    for (int x = rect.cols / 4; x < 3 * rect.cols / 4; x += 4) centre.push_back(g(y, x));
+  std::nth_element(centre.begin(), centre.begin() + long(0.9 * double(centre.size())), centre.end());
+  const double paper = centre[size_t(0.9 * double(centre.size()))];
+  if (paper < 60) return whole;
+  // Median of line k (a column for the left and right sides, a row for top and bottom) over
+  // the middle 60 % across.
+  auto line_median = [&](bool column, int k) {
+    std::vector<uchar> v;
+    const int n = column ? g.rows : g.cols;
+    for (int i = n / 5; i < 4 * n / 5; i += 2) v.push_back(column ? g(i, k) : g(k, i));
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    return double(v[v.size() / 2]);
+  };
+  // Per side (left, right, top, bottom): the profile inwards and the first paper stretch.
+  const int kSides = 4;
+  std::vector<double> prof[kSides];
+  int at[kSides];
+  for (int sd = 0; sd < kSides; ++sd) {
+    const bool column = sd < 2, from_end = sd % 2 == 1;
+    const int n = column ? g.cols : g.rows;
+    const int limit = n / 10;
+    auto& m = prof[sd];
+    m.resize(size_t(limit + 5));
+    for (int i = 0; i < limit + 5; ++i) m[size_t(i)] = line_median(column, from_end ? n - 1 - i : i);
+    at[sd] = -1;
+    for (int i = 0; i < limit && at[sd] < 0; ++i) {
+      bool bright = true;
+      for (int k = 0; k < 5 && bright; ++k) bright = m[size_t(i + k)] >= 0.92 * paper;
+      if (bright) at[sd] = i;
+    }
+  }
+  // The band outside an inset is frame when it is clearly darker than paper.
+  auto band_is_frame = [&](int sd, int w) {
+    if (w < 3 || w + 5 > int(prof[sd].size())) return false;
+    double outside = 0;
+    for (int k = 0; k + 2 < w; ++k) outside += prof[sd][size_t(k)];
+    return outside / (w - 2) < 0.8 * paper;
+  };
+  std::vector<int> good;
+  for (int sd = 0; sd < kSides; ++sd)
+    if (at[sd] >= 3 && band_is_frame(sd, at[sd])) good.push_back(at[sd]);
+  if (good.size() < 2) return whole;
+  std::sort(good.begin(), good.end());
+  const int w = good[good.size() / 2];
+  // A frame is a band of one width all round (so it is in the rectified image, whatever the
+  // perspective). A side whose paper starts elsewhere (a coloured title band, a legend
+  // panel along the edge) takes the others' width if its band is frame-dark as well.
+  int v[kSides];
+  for (int sd = 0; sd < kSides; ++sd) {
+    if (at[sd] >= 0 && std::abs(at[sd] - w) <= 0.3 * w + 3) v[sd] = at[sd];
+    else if (band_is_frame(sd, w)) v[sd] = w;
+    else return whole;
+  }
+  const int l = v[0], r = v[1], t = v[2], b = v[3];
+  return cv::Rect(l, t, rect.cols - l - r, rect.rows - t - b);
+}
+
 }  // namespace
 
 }  // namespace indoorkit::plans
@@ -353,6 +423,23 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
     }
   }
   cv::remap(photo, res.rectified, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  // The quad found may be the frame around the sheet (a board behind glass). The frame is a
+  // rectangle too, so its rectified image shows the sheet as an upright rectangle inside a
+  // band; the sheet's own aspect is that rectangle's (a 60 px band round a 2000 px sheet
+  // made the aspect 2.3 % short).
+  const cv::Rect paper = PaperInsideFrame(res.rectified);
+  if (paper.area() > 0 && paper != cv::Rect(0, 0, W, H)) {
+    res.rectified = res.rectified(paper).clone();
+    const cv::Matx33d shift(1, 0, paper.x, 0, 1, paper.y, 0, 0, 1);
+    res.photo_from_rectified = Hm * shift;
+    res.aspect = double(paper.width) / paper.height;
+    res.frame_px = {paper.x, paper.y, W - paper.br().x, H - paper.br().y};
+    if (report)
+      report->Add(Code::kPlanSheetFrame, Severity::kInfo, "sheet", "",
+                  "the quad was a frame round the sheet: the sheet is inset " + std::to_string(paper.x) + ", " +
+                      std::to_string(paper.y) + ", " + std::to_string(W - paper.br().x) + ", " +
+                      std::to_string(H - paper.br().y) + " px (left, top, right, bottom)");
+  }
   return res;
 }
 

@@ -23,6 +23,7 @@ struct SheetResult {
   double aspect = 1.414;            // width / height of the rectified sheet
   double focal_px = 0;              // from the corners (0: fronto-parallel, not observable)
   double edge_residual_px = 0;      // straightness of the sheet edges after undistortion
+  cv::Vec4i frame_px = {0, 0, 0, 0};  // a frame round the sheet cut off (left, top, right, bottom)
   cv::Mat3b rectified;
   cv::Matx33d photo_from_rectified; // undistorted photo pixels <- rectified pixels
 };

@@ -80,6 +80,32 @@ TEST(PlanStages, SheetRectificationRecoversAKnownQuad) {
   EXPECT_NEAR(double(box.width) / box.height, 1.0, 0.03);
 }
 
+TEST(PlanStages, SheetInAFrameIsCutOutOfItWithItsOwnAspect) {
+  // An A-series sheet (1.414) in a black frame 50 px wide all round: the frame's outline is
+  // the bright quad's (1.373); the sheet's aspect is the sheet's, with a dark title band
+  // along its top (where the paper does not start after the frame) notwithstanding.
+  cv::Mat3b board(807, 1100, cv::Vec3b(30, 30, 30));
+  cv::Mat3b sheet = board(cv::Rect(50, 50, 1000, 707));
+  sheet.setTo(cv::Vec3b(250, 250, 250));
+  cv::rectangle(sheet, cv::Rect(0, 0, 1000, 60), cv::Scalar(90, 60, 20), cv::FILLED);  // title band
+  cv::rectangle(sheet, cv::Rect(300, 200, 300, 300), cv::Scalar(0, 0, 0), 12);
+  const std::vector<cv::Point2f> src = {{0, 0}, {1100, 0}, {1100, 807}, {0, 807}};
+  // Seen head-on (the aspect is then the side ratio; Zhang & He's estimate of an oblique view
+  // is tested above): 1100 x 807 board -> 990 x 726 px.
+  const std::vector<cv::Point2f> dst = {{100, 80}, {1090, 80}, {1090, 806}, {100, 806}};
+  const cv::Mat H = cv::getPerspectiveTransform(src, dst);
+  cv::Mat3b photo(900, 1200, cv::Vec3b(200, 200, 195));
+  cv::warpPerspective(board, photo, H, photo.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+  Report r;
+  SheetOptions opt;
+  opt.rectified_long_side_px = 1100;
+  const plans::SheetResult res = plans::FindAndRectifySheet(photo, opt, &r);
+  ASSERT_TRUE(res.found);
+  EXPECT_NEAR(res.aspect, 1000.0 / 707.0, 0.012);
+  EXPECT_EQ(r.Count(Code::kPlanSheetFrame), 1u);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(res.frame_px[k], 50, 6) << k;  // rectified at 1100 px: 1:1
+}
+
 TEST(PlanStages, BridgingClosesADoorGap) {
   // Two rooms side by side sharing a wall with a door gap: without bridging one space.
   cv::Mat3b img(700, 1000, cv::Vec3b(255, 255, 255));

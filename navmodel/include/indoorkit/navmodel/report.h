@@ -84,6 +84,7 @@ enum class Code : int {
   kPlanScaleBar = 1413,
   kPlanSpaceRepaired = 1414,
   kPlanNorthArrow = 1415,
+  kPlanSheetFrame = 1416,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
