@@ -54,19 +54,27 @@ TEST(PlanInput, PhotoWithoutAPlanIsRejected) {
   EXPECT_THROW(RunPlanPipeline(Png(wall), "wall.png", nullptr, {}, &r), InputError);
 }
 
+// A board (a sheet, or a sheet in its frame) photographed on a wall: warped so that its
+// corners land on dst, then found and rectified to the given long side.
+plans::SheetResult PhotographAndRectify(const cv::Mat3b& board, const std::vector<cv::Point2f>& dst,
+                                        const cv::Vec3b& wall, int long_side, Report* r) {
+  const std::vector<cv::Point2f> src = {{0, 0}, {float(board.cols), 0}, {float(board.cols), float(board.rows)},
+                                        {0, float(board.rows)}};
+  cv::Mat3b photo(900, 1200, wall);
+  cv::warpPerspective(board, photo, cv::getPerspectiveTransform(src, dst), photo.size(), cv::INTER_LINEAR,
+                      cv::BORDER_TRANSPARENT);
+  SheetOptions opt;
+  opt.rectified_long_side_px = long_side;
+  return plans::FindAndRectifySheet(photo, opt, r);
+}
+
 TEST(PlanStages, SheetRectificationRecoversAKnownQuad) {
   // A white sheet with a black square, warped by a known homography onto a grey wall.
   cv::Mat3b sheet(707, 1000, cv::Vec3b(250, 250, 250));
   cv::rectangle(sheet, cv::Rect(300, 200, 300, 300), cv::Scalar(0, 0, 0), 12);
-  const std::vector<cv::Point2f> src = {{0, 0}, {1000, 0}, {1000, 707}, {0, 707}};
   const std::vector<cv::Point2f> dst = {{180, 140}, {1050, 190}, {1010, 800}, {150, 760}};
-  const cv::Mat H = cv::getPerspectiveTransform(src, dst);
-  cv::Mat3b photo(900, 1200, cv::Vec3b(120, 110, 100));
-  cv::warpPerspective(sheet, photo, H, photo.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
   Report r;
-  SheetOptions opt;
-  opt.rectified_long_side_px = 1000;
-  const plans::SheetResult res = plans::FindAndRectifySheet(photo, opt, &r);
+  const plans::SheetResult res = PhotographAndRectify(sheet, dst, cv::Vec3b(120, 110, 100), 1000, &r);
   ASSERT_TRUE(res.found);
   for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 4.0) << i;
   EXPECT_NEAR(std::abs(res.kappa) * 600 * 600, 0.0, 0.01) << "no distortion to find";
@@ -89,17 +97,11 @@ TEST(PlanStages, SheetInAFrameIsCutOutOfItWithItsOwnAspect) {
   sheet.setTo(cv::Vec3b(250, 250, 250));
   cv::rectangle(sheet, cv::Rect(0, 0, 1000, 60), cv::Scalar(90, 60, 20), cv::FILLED);  // title band
   cv::rectangle(sheet, cv::Rect(300, 200, 300, 300), cv::Scalar(0, 0, 0), 12);
-  const std::vector<cv::Point2f> src = {{0, 0}, {1100, 0}, {1100, 807}, {0, 807}};
   // Seen head-on (the aspect is then the side ratio; Zhang & He's estimate of an oblique view
   // is tested above): 1100 x 807 board -> 990 x 726 px.
   const std::vector<cv::Point2f> dst = {{100, 80}, {1090, 80}, {1090, 806}, {100, 806}};
-  const cv::Mat H = cv::getPerspectiveTransform(src, dst);
-  cv::Mat3b photo(900, 1200, cv::Vec3b(200, 200, 195));
-  cv::warpPerspective(board, photo, H, photo.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
   Report r;
-  SheetOptions opt;
-  opt.rectified_long_side_px = 1100;
-  const plans::SheetResult res = plans::FindAndRectifySheet(photo, opt, &r);
+  const plans::SheetResult res = PhotographAndRectify(board, dst, cv::Vec3b(200, 200, 195), 1100, &r);
   ASSERT_TRUE(res.found);
   EXPECT_NEAR(res.aspect, 1000.0 / 707.0, 0.012);
   EXPECT_EQ(r.Count(Code::kPlanSheetFrame), 1u);
