@@ -585,6 +585,30 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (steps < 3 || (junction && steps < 0.8 * ext_px)) continue;
       cv::Point2d d(x - p.x, y - p.y);
       d /= std::hypot(d.x, d.y);
+      // A stub hanging off a wall within a door's width is a door leaf drawn open (or a wall
+      // stub standing out of a wall): prolonged, a leaf that opens into a corridor would cut
+      // the corridor across. The door it belongs to is closed along the wall's own line.
+      if (!junction && steps == back) {
+        cv::Point pp = p, pprev = prev;
+        bool stub = false;
+        for (int k = steps; k < int(1.3 * s) && !stub; ++k) {
+          cv::Point next(-1, -1);
+          int count = 0;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              if (!dx && !dy) continue;
+              const cv::Point q(pp.x + dx, pp.y + dy);
+              if (q == pprev || !skel_at(q.x, q.y)) continue;
+              ++count;
+              next = q;
+            }
+          if (count == 0) break;
+          if (count > 1) stub = true;
+          pprev = pp;
+          pp = next;
+        }
+        if (stub) continue;
+      }
       // Only along the plan's axes (rectilinear drawings).
       // (|heading| in [0, 180]: 0 or 180 along x, 90 along y.)
       const double ang = std::abs(std::atan2(d.y, d.x)) * 180 / M_PI;

@@ -326,6 +326,32 @@ TEST(PlanStages, RedSignOnTheGreenRouteLineHidesAWallBesideADoor) {
   EXPECT_EQ(fp.spaces.size(), 3u) << "two rooms and the corridor";
 }
 
+TEST(PlanStages, DoorLeafOpenIntoTheCorridorDoesNotCutIt) {
+  // A door in the corridor wall drawn with its leaf open into the 1.5 m corridor: the leaf's
+  // free end points across the corridor at the opposite wall. Prolonged like a wall end it
+  // would cut the corridor in two; the door is closed along its wall instead.
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
+  cv::line(img, cv::Point(100, 400), cv::Point(300, 400), k, 5);
+  cv::line(img, cv::Point(340, 400), cv::Point(1100, 400), k, 5);  // a 1 m door at 40 px/m
+  cv::line(img, cv::Point(300, 400), cv::Point(300, 436), k, 3);   // its leaf, open into the corridor
+  cv::line(img, cv::Point(100, 460), cv::Point(1100, 460), k, 5);
+  cv::line(img, cv::Point(600, 100), cv::Point(600, 400), k, 5);
+  for (int x : {450, 750}) cv::line(img, cv::Point(x, 460), cv::Point(x, 600), k, 5);  // (not in line with the one above)
+  cv::line(img, cv::Point(150, 430), cv::Point(1050, 430), cv::Scalar(60, 160, 30), 4);  // route line
+  for (int x : {330, 830}) cv::putText(img, "B12", cv::Point(x, 260), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  for (int x : {230, 560, 880}) cv::putText(img, "B14", cv::Point(x, 540), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  int corridors = 0;
+  for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
+  EXPECT_EQ(fp.spaces.size(), 6u) << "two rooms above the corridor, three below, and the corridor";
+  EXPECT_EQ(corridors, 1);
+}
+
 TEST(PlanStages, NarrowCorridorBetweenParallelWallsStaysOpen) {
   // Two walls 1.2 m apart (less than the longest door gap bridged) enclose a corridor: gap
   // bridging along the walls must not fill the space between them.
