@@ -15,7 +15,7 @@ namespace indoorkit::cli {
 std::function<int()> SetupPlan(CLI::App* app) {
   struct Args {
     std::string photo, osm, building, near, out, scale;
-    int storey = 0;
+    int storey = 0, min_label_px = 12;
     double riser = 0.17, height = 3.0;
   };
   auto a = std::make_shared<Args>();
@@ -27,6 +27,9 @@ std::function<int()> SetupPlan(CLI::App* app) {
   app->add_option("--storey-height", a->height, "Storey height when no stairs are counted (m)")->check(CLI::Range(2.0, 10.0));
   app->add_option("--riser", a->riser, "Riser height for counted steps (m)")->check(CLI::Range(0.1, 0.25));
   app->add_option("--scale", a->scale, "Without OSM: metres per pixel of the rectified sheet, or 1:N@DPI");
+  app->add_option("--min-label-px", a->min_label_px,
+                  "Room labels lower than this (rectified sheet px) are not read; 8 reads small labels too, ~12 ms each")
+      ->check(CLI::Range(4, 200));
   app->add_option("-o,--output", a->out, "Output directory")->required();
   app->footer(
       "Writes model.indoor.json, model.geojson, overlay.png and report.json into the directory.\n"
@@ -40,6 +43,7 @@ std::function<int()> SetupPlan(CLI::App* app) {
     PlanOptions opt;
     opt.storey = a->storey;
     opt.riser_m = a->riser;
+    opt.extract.min_label_px = a->min_label_px;
     opt.storey_height_m = a->height;
     opt.georef.building_id = a->building;
     if (!a->building.empty() && !a->near.empty()) throw CheckError("give --building or --near, not both");

@@ -8,3 +8,6 @@ indoorkit_add_library(NAME plans
 target_include_directories(indoorkit_plans PRIVATE ${OpenCV_INCLUDE_DIRS})
 pkg_check_modules(TESSERACT REQUIRED IMPORTED_TARGET tesseract lept)
 target_link_libraries(indoorkit_plans PRIVATE PkgConfig::TESSERACT)
+# Room labels are read by two engines side by side (plans/src/ocr.cc).
+find_package(Threads REQUIRED)
+target_link_libraries(indoorkit_plans PRIVATE Threads::Threads)

@@ -24,6 +24,7 @@ void ExtractOptions::Check() const {
   IK_CHECK_GT(max_bridge_gap_m, 0);
   IK_CHECK_GE(min_space_area_m2, 0);
   IK_CHECK_GT(corridor_elongation, 1);
+  IK_CHECK(min_label_px >= 4 && min_label_px <= 200);
 }
 
 }  // namespace indoorkit

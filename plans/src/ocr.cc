@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <thread>
 
 #include "stages.h"
 #include "text_reader.h"
@@ -25,7 +26,7 @@ bool LooksLikeRoomNumber(const std::string& s) {
 }  // namespace
 
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr, const FloorPlanPx& fp,
-                                         double px_per_m, Report* report) {
+                                         double px_per_m, int min_label_px, Report* report) {
   std::vector<std::string> refs(fp.spaces.size());
   TextLineReader reader("0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
   int too_small = 0;
@@ -33,6 +34,8 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   // Solid ink: the faint-line response would blur glyphs into taller blobs.
   const cv::Mat1b glyphs_all = e.dark & ~e.faint & fp.inside & ~fp.walls & ~fp.bridges;
   int read = 0;
+  std::vector<size_t> words_of;      // the space of each word read
+  std::vector<cv::Rect> word_boxes;
   for (size_t i = 0; i < fp.spaces.size(); ++i) {
     const auto& sp = fp.spaces[i];
     if (sp.kind != SpaceKind::kRoom) continue;
@@ -66,8 +69,9 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       if (r.height > best.height || (r.height == best.height && r.width > best.width)) best = r;
     }
     if (best.area() == 0) continue;
-    // Below ~12 px the glyphs are not legible to Tesseract (nor to people): not read, counted.
-    if (best.height < 12) {
+    // Below ~12 px Tesseract reads few labels right, at ~12 ms a label: not read by default
+    // (min_label_px), counted.
+    if (best.height < min_label_px) {
       ++too_small;
       continue;
     }
@@ -78,18 +82,46 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       warned = true;
       break;
     }
-    const cv::Rect word = best + box.tl() - cv::Point(3, 3) + cv::Size(6, 6);
-    std::string t = reader.Read(e.gray, word, 48.0);
+    words_of.push_back(i);
+    word_boxes.push_back(best + box.tl() - cv::Point(3, 3) + cv::Size(6, 6));
+  }
+  // All labels in one pass per engine (one call per label cost ~18 ms each), the labels dealt
+  // alternately to two engines running side by side (the second starts in its own thread).
+  // The deal is fixed, so the texts are the same from run to run.
+  std::vector<std::string> texts(word_boxes.size());
+  if (!word_boxes.empty() && reader.Start()) {
+    std::vector<cv::Rect> half[2];
+    for (size_t k = 0; k < word_boxes.size(); ++k) half[k % 2].push_back(word_boxes[k]);
+    std::vector<std::string> got[2];
+    bool second_ok = false;
+    std::thread other;
+    if (half[1].size() >= 4)
+      other = std::thread([&] {
+        TextLineReader second("0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
+        second_ok = second.Start();
+        if (second_ok) got[1] = second.ReadLines(e.gray, half[1], 48.0);
+      });
+    got[0] = reader.ReadLines(e.gray, half[0], 48.0);
+    if (other.joinable()) other.join();
+    if (!second_ok && !half[1].empty()) got[1] = reader.ReadLines(e.gray, half[1], 48.0);
+    for (size_t k = 0; k < word_boxes.size(); ++k) {
+      const auto& g = half[1].empty() ? got[0] : got[k % 2];
+      const size_t at = half[1].empty() ? k : k / 2;
+      if (at < g.size()) texts[k] = g[at];
+    }
+  }
+  for (size_t k = 0; k < texts.size(); ++k) {
+    std::string t = texts[k];
     t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), t.end());
     if (LooksLikeRoomNumber(t)) {
-      refs[i] = t;
+      refs[words_of[k]] = t;
       ++read;
     }
   }
   if (report)
     report->Add(Code::kPlanOcrRead, Severity::kInfo, "ocr", "",
                 std::to_string(read) + " room numbers read" +
-                    (too_small ? "; " + std::to_string(too_small) + " labels too small to read (< 12 px)" : ""));
+                    (too_small ? "; " + std::to_string(too_small) + " labels too small to read (< " + std::to_string(min_label_px) + " px)" : ""));
   return refs;
 }
 

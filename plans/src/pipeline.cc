@@ -150,7 +150,8 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     lap("rescale");
   }
   const std::vector<std::string> refs =
-      plans::ReadRoomNumbers(en, region, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate, rep);
+      plans::ReadRoomNumbers(en, region, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate,
+                             opt.extract.min_label_px, rep);
   lap("ocr");
 
   Building& b = res.building;

@@ -119,9 +119,10 @@ struct NorthArrow {
 };
 NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& region);
 
-/// Room numbers read with Tesseract, one per space ("" where none was read).
+/// Room numbers read with Tesseract, one per space ("" where none was read); labels lower
+/// than min_label_px are counted as too small, not read.
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& region, const FloorPlanPx& fp,
-                                         double px_per_m, Report* report);
+                                         double px_per_m, int min_label_px, Report* report);
 
 /// local = scale * R(angle) * (x, -y) + t  (sheet pixels, y down, to local metres)
 struct Similarity {

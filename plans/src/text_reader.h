@@ -4,8 +4,8 @@
 #include <opencv2/core.hpp>
 
 #include <memory>
-#include <mutex>
 #include <string>
+#include <vector>
 
 namespace tesseract {
 class TessBaseAPI;
@@ -15,7 +15,8 @@ namespace indoorkit::plans {
 
 class TextLineReader {
  public:
-  /// Does not start the engine yet; Start() does, once, on first use.
+  /// Does not start the engine yet; Start() does, once, on first use. Engines of different
+  /// readers may run in different threads at once (one reader, one thread).
   explicit TextLineReader(std::string whitelist);
   ~TextLineReader();
   /// False if Tesseract or its English data is missing.
@@ -23,10 +24,14 @@ class TextLineReader {
   /// The text of `box` in `gray`, scaled so that the box is about `target_height_px` high,
   /// with white space removed. Start() must have succeeded.
   std::string Read(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px);
+  /// The text of each box, read in one pass: the boxes, each scaled as Read does, are stacked
+  /// one per line on one page (Tesseract's cost is mostly per call: 60 labels took 1 s read
+  /// one by one). Lines are told apart by where they lie on the page.
+  std::vector<std::string> ReadLines(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes,
+                                     double target_height_px);
 
  private:
   std::string whitelist_;
-  std::unique_lock<std::mutex> lock_;  // declared first: released after the engine is gone
   std::unique_ptr<tesseract::TessBaseAPI> api_;
   bool started_ = false, failed_ = false;
 };

@@ -139,7 +139,7 @@ TEST(PlanStages, RoomNumbersAreReadIntoTheirRooms) {
   Report r;
   const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
   ASSERT_EQ(fp.spaces.size(), 2u);
-  const auto refs = plans::ReadRoomNumbers(en, region, fp, 40.0, &r);
+  const auto refs = plans::ReadRoomNumbers(en, region, fp, 40.0, ExtractOptions().min_label_px, &r);
   std::vector<std::string> sorted = refs;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(sorted, (std::vector<std::string>{"2.041", "E17"}));
