@@ -4,6 +4,7 @@
 #include <opencv2/ximgproc.hpp>
 
 #include <algorithm>
+#include <thread>
 #include <cmath>
 #include <cstdlib>
 
@@ -470,8 +471,15 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // Hairline partitions too faint for the enhancement's line test (plans drawn small or
   // pale): looked for on the plan only, they take part as faint ink (they separate spaces,
   // they close no door).
+  // The signs (below) do not depend on them: found side by side (both are mostly loops of
+  // their own; the result does not depend on the timing).
+  cv::Mat1b signs;
+  const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
+  std::thread sign_thread(
+      [&] { signs = SignBlobs(e.colour, e.hsv, int(opt.colour_saturation_min * 255), pr.box, s); });
   cv::Mat1b hair = cv::Mat1b::zeros(e.gray.size());
   Hairlines(e.gray(pr.box), opt.hairline_dip).copyTo(hair(pr.box));
+  sign_thread.join();
   {
     cv::Mat1b plan = pr.region.clone();  // the region is closed ink: its rooms' middles are not in it
     if (!pr.outline.empty()) cv::drawContours(plan, std::vector<std::vector<cv::Point>>{pr.outline}, 0, 255, cv::FILLED);
@@ -488,8 +496,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   const cv::Mat1b faint = e.faint | hair;
   cv::Mat1f dt;
   // Walls: the wall network and the wall pieces that continue it (see WallNetwork).
-  const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
-  const cv::Mat1b signs = SignBlobs(e.colour, e.hsv, int(opt.colour_saturation_min * 255), pr.box, s);
   const cv::Mat1b walls = WallNetwork(raw, signs, pr.box, s, max_gap_px, ext_px);
   cv::distanceTransform(walls, dt, cv::DIST_L2, 3);
 
