@@ -570,24 +570,32 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (nb != 1) continue;
       // Walk back along the branch for a direction; a short branch that meets a junction
       // is a spur of a thick corner, not a wall end.
-      cv::Point p(x, y), prev(-1, -1);
-      const int back = std::max(6, int(0.5 * s));
-      int steps = 0;
-      bool junction = false;
-      for (; steps < back; ++steps) {
+      // One step along a skeleton branch: the neighbours of `at` other than `from`; with
+      // exactly one, it moves there.
+      auto step = [&](cv::Point& at, cv::Point& from) {
         cv::Point next(-1, -1);
         int count = 0;
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             if (!dx && !dy) continue;
-            const cv::Point q(p.x + dx, p.y + dy);
-            if (q == prev || !skel_at(q.x, q.y)) continue;
+            const cv::Point q(at.x + dx, at.y + dy);
+            if (q == from || !skel_at(q.x, q.y)) continue;
             ++count;
             next = q;
           }
+        if (count == 1) {
+          from = at;
+          at = next;
+        }
+        return count;
+      };
+      cv::Point p(x, y), prev(-1, -1);
+      const int back = std::max(6, int(0.5 * s));
+      int steps = 0;
+      bool junction = false;
+      for (; steps < back; ++steps) {
+        const int count = step(p, prev);
         if (count != 1) { junction = count > 1; break; }
-        prev = p;
-        p = next;
       }
       if (steps < 3 || (junction && steps < 0.8 * ext_px)) continue;
       cv::Point2d d(x - p.x, y - p.y);
@@ -599,20 +607,9 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         cv::Point pp = p, pprev = prev;
         bool stub = false;
         for (int k = steps; k < int(1.3 * s) && !stub; ++k) {
-          cv::Point next(-1, -1);
-          int count = 0;
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              if (!dx && !dy) continue;
-              const cv::Point q(pp.x + dx, pp.y + dy);
-              if (q == pprev || !skel_at(q.x, q.y)) continue;
-              ++count;
-              next = q;
-            }
+          const int count = step(pp, pprev);
           if (count == 0) break;
-          if (count > 1) stub = true;
-          pprev = pp;
-          pp = next;
+          stub = count > 1;
         }
         if (stub) continue;
       }
