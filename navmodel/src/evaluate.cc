@@ -237,6 +237,11 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
     for (size_t i = 0; i < nt; ++i) ta[i] = Area(ts.spaces[i].polygon);
     for (size_t j = 0; j < np; ++j) pa[j] = pp[j].outer.empty() ? 0.0 : Area(pp[j]);
     auto inter = [&](size_t i, size_t j) { return iou[i][j] * (ta[i] + pa[j]) / (1.0 + iou[i][j]); };
+    // How many true spaces each predicted space holds at least half of.
+    std::vector<int> halves_held(np, 0);
+    for (size_t i = 0; i < nt; ++i)
+      for (size_t j = 0; j < np; ++j)
+        if (iou[i][j] > 0 && inter(i, j) >= 0.5 * ta[i]) ++halves_held[j];
     for (size_t i = 0; i < nt; ++i) {
       const int j = i < assign.size() ? assign[i] : -1;
       const double v = j >= 0 ? iou[i][size_t(j)] : 0;
@@ -248,9 +253,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
         for (size_t q = 0; q < np; ++q) {
           if (iou[i][q] <= 0) continue;
           const double a = inter(i, q);
-          if (a >= 0.5 * ta[i])
-            for (size_t k = 0; k < nt && !merged; ++k)
-              merged = k != i && iou[k][q] > 0 && inter(k, q) >= 0.5 * ta[k];
+          if (a >= 0.5 * ta[i] && halves_held[q] >= 2) merged = true;  // it and another
           if (pa[q] > 0 && a >= 0.5 * pa[q]) ++inside;
           if (iou[i][q] >= 0.25) poor = true;
         }

@@ -4,9 +4,9 @@
 #include <opencv2/ximgproc.hpp>
 
 #include <algorithm>
-#include <thread>
 #include <cmath>
 #include <cstdlib>
+#include <thread>
 
 #include "indoorkit/navmodel/error.h"
 #include "stages.h"
@@ -468,15 +468,16 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   fp.px_per_m_estimate = pr.px_per_m_estimate;
   const double s = px_per_m > 0 ? px_per_m : pr.px_per_m_estimate;
   const double ext_px = std::max(3.0, std::min(pr.exterior_wall_px, 0.6 * s));
+  const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
+  // The signs that hang over walls (see SignBlobs), found in a thread beside the hairlines
+  // (independent of each other, and mostly loops of their own; the result does not depend
+  // on the timing).
+  cv::Mat1b signs;
+  std::thread sign_thread(
+      [&] { signs = SignBlobs(e.colour, e.hsv, int(opt.colour_saturation_min * 255), pr.box, s); });
   // Hairline partitions too faint for the enhancement's line test (plans drawn small or
   // pale): looked for on the plan only, they take part as faint ink (they separate spaces,
   // they close no door).
-  // The signs (below) do not depend on them: found side by side (both are mostly loops of
-  // their own; the result does not depend on the timing).
-  cv::Mat1b signs;
-  const int max_gap_px = std::max(3, int(std::lround(opt.max_bridge_gap_m * s)));
-  std::thread sign_thread(
-      [&] { signs = SignBlobs(e.colour, e.hsv, int(opt.colour_saturation_min * 255), pr.box, s); });
   cv::Mat1b hair = cv::Mat1b::zeros(e.gray.size());
   Hairlines(e.gray(pr.box), opt.hairline_dip).copyTo(hair(pr.box));
   sign_thread.join();
@@ -561,6 +562,25 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   const int max_gap = max_gap_px;
   int bridged = 0;
   auto skel_at = [&](int x, int y) { return x >= 0 && y >= 0 && x < skel.cols && y < skel.rows && skel(y, x); };
+  // One step along a skeleton branch: the neighbours of `at` other than `from`; with exactly
+  // one, it moves there.
+  auto step = [&](cv::Point& at, cv::Point& from) {
+    cv::Point next(-1, -1);
+    int count = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const cv::Point q(at.x + dx, at.y + dy);
+        if (q == from || !skel_at(q.x, q.y)) continue;
+        ++count;
+        next = q;
+      }
+    if (count == 1) {
+      from = at;
+      at = next;
+    }
+    return count;
+  };
   for (int y = 1; y + 1 < skel.rows; ++y)
     for (int x = 1; x + 1 < skel.cols; ++x) {
       if (!skel(y, x)) continue;
@@ -570,25 +590,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (nb != 1) continue;
       // Walk back along the branch for a direction; a short branch that meets a junction
       // is a spur of a thick corner, not a wall end.
-      // One step along a skeleton branch: the neighbours of `at` other than `from`; with
-      // exactly one, it moves there.
-      auto step = [&](cv::Point& at, cv::Point& from) {
-        cv::Point next(-1, -1);
-        int count = 0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            if (!dx && !dy) continue;
-            const cv::Point q(at.x + dx, at.y + dy);
-            if (q == from || !skel_at(q.x, q.y)) continue;
-            ++count;
-            next = q;
-          }
-        if (count == 1) {
-          from = at;
-          at = next;
-        }
-        return count;
-      };
       cv::Point p(x, y), prev(-1, -1);
       const int back = std::max(6, int(0.5 * s));
       int steps = 0;

@@ -28,7 +28,8 @@ bool LooksLikeRoomNumber(const std::string& s) {
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr, const FloorPlanPx& fp,
                                          double px_per_m, int min_label_px, Report* report) {
   std::vector<std::string> refs(fp.spaces.size());
-  TextLineReader reader("0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
+  static const char* const kRoomNumberAlphabet = "0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ";
+  TextLineReader reader(kRoomNumberAlphabet);
   int too_small = 0;
   bool warned = false;
   // Solid ink: the faint-line response would blur glyphs into taller blobs.
@@ -90,25 +91,19 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   // The deal is fixed, so the texts are the same from run to run.
   std::vector<std::string> texts(word_boxes.size());
   if (!word_boxes.empty() && reader.Start()) {
-    std::vector<cv::Rect> half[2];
-    for (size_t k = 0; k < word_boxes.size(); ++k) half[k % 2].push_back(word_boxes[k]);
-    std::vector<std::string> got[2];
-    bool second_ok = false;
+    std::vector<cv::Rect> dealt[2];
+    for (size_t k = 0; k < word_boxes.size(); ++k) dealt[k % 2].push_back(word_boxes[k]);
+    std::vector<std::string> got[2];  // got[1] stays empty when the second engine does not start
     std::thread other;
-    if (half[1].size() >= 4)
+    if (dealt[1].size() >= 4)
       other = std::thread([&] {
-        TextLineReader second("0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ");
-        second_ok = second.Start();
-        if (second_ok) got[1] = second.ReadLines(e.gray, half[1], 48.0);
+        TextLineReader second(kRoomNumberAlphabet);
+        if (second.Start()) got[1] = second.ReadLines(e.gray, dealt[1], 48.0);
       });
-    got[0] = reader.ReadLines(e.gray, half[0], 48.0);
+    got[0] = reader.ReadLines(e.gray, dealt[0], 48.0);
     if (other.joinable()) other.join();
-    if (!second_ok && !half[1].empty()) got[1] = reader.ReadLines(e.gray, half[1], 48.0);
-    for (size_t k = 0; k < word_boxes.size(); ++k) {
-      const auto& g = half[1].empty() ? got[0] : got[k % 2];
-      const size_t at = half[1].empty() ? k : k / 2;
-      if (at < g.size()) texts[k] = g[at];
-    }
+    if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], 48.0);
+    for (size_t k = 0; k < word_boxes.size(); ++k) texts[k] = got[k % 2][k / 2];
   }
   for (size_t k = 0; k < texts.size(); ++k) {
     std::string t = texts[k];

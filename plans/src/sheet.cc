@@ -436,9 +436,9 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
     res.frame_px = {paper.x, paper.y, W - paper.br().x, H - paper.br().y};
     if (report)
       report->Add(Code::kPlanSheetFrame, Severity::kInfo, "sheet", "",
-                  "the quad was a frame round the sheet: the sheet is inset " + std::to_string(paper.x) + ", " +
-                      std::to_string(paper.y) + ", " + std::to_string(W - paper.br().x) + ", " +
-                      std::to_string(H - paper.br().y) + " px (left, top, right, bottom)");
+                  "the quad was a frame round the sheet: the sheet is inset " + std::to_string(res.frame_px[0]) + ", " +
+                      std::to_string(res.frame_px[1]) + ", " + std::to_string(res.frame_px[2]) + ", " +
+                      std::to_string(res.frame_px[3]) + " px (left, top, right, bottom)");
   }
   return res;
 }

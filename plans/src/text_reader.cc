@@ -21,6 +21,24 @@ std::mutex& StartMutex() {
   static std::mutex mu;
   return mu;
 }
+
+// The box of `gray` scaled so that it is about `target_height_px` high (at most 6x, never
+// down); empty when the box lies off the image.
+cv::Mat1b ScaledCrop(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px) {
+  const cv::Rect r = box & cv::Rect(0, 0, gray.cols, gray.rows);
+  cv::Mat1b crop;
+  if (r.area() <= 0) return crop;
+  const double f = std::clamp(target_height_px / r.height, 1.0, 6.0);
+  cv::resize(gray(r), crop, cv::Size(), f, f, cv::INTER_CUBIC);
+  return crop;
+}
+
+// Tesseract's text of one line, its line breaks and tabs taken out.
+std::string WithoutLineBreaks(std::unique_ptr<char[]> text) {
+  std::string t = text ? text.get() : "";
+  t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == '\n' || c == '\r' || c == '\t'; }), t.end());
+  return t;
+}
 }  // namespace
 
 TextLineReader::TextLineReader(std::string whitelist) : whitelist_(std::move(whitelist)) {}
@@ -52,20 +70,14 @@ bool TextLineReader::Start() {
 }
 
 std::string TextLineReader::Read(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px) {
-  const cv::Rect r = box & cv::Rect(0, 0, gray.cols, gray.rows);
-  if (!started_ || r.area() <= 0) return {};
-  cv::Mat1b crop;
-  const double f = std::clamp(target_height_px / r.height, 1.0, 6.0);
-  cv::resize(gray(r), crop, cv::Size(), f, f, cv::INTER_CUBIC);
+  if (!started_) return {};
+  cv::Mat1b crop = ScaledCrop(gray, box, target_height_px);
+  if (crop.empty()) return {};
   // Tesseract binarizes blurred glyphs better than a global threshold would.
   cv::copyMakeBorder(crop, crop, 12, 12, 12, 12, cv::BORDER_CONSTANT, cv::Scalar(255));
   api_->SetImage(crop.data, crop.cols, crop.rows, 1, int(crop.step));
   api_->SetSourceResolution(300);
-  char* text = api_->GetUTF8Text();
-  std::string t = text ? text : "";
-  delete[] text;
-  t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return c == '\n' || c == '\r' || c == '\t'; }), t.end());
-  return t;
+  return WithoutLineBreaks(std::unique_ptr<char[]>(api_->GetUTF8Text()));
 }
 
 std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes,
@@ -78,10 +90,8 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
   std::vector<int> top(boxes.size(), -1);
   int width = 0, height = kMargin;
   for (size_t i = 0; i < boxes.size(); ++i) {
-    const cv::Rect r = boxes[i] & cv::Rect(0, 0, gray.cols, gray.rows);
-    if (r.area() <= 0) continue;
-    const double f = std::clamp(target_height_px / r.height, 1.0, 6.0);
-    cv::resize(gray(r), crops[i], cv::Size(), f, f, cv::INTER_CUBIC);
+    crops[i] = ScaledCrop(gray, boxes[i], target_height_px);
+    if (crops[i].empty()) continue;
     top[i] = height;
     height += crops[i].rows + gap;
     width = std::max(width, crops[i].cols);
@@ -103,11 +113,7 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
         // The crop the line's middle lies in (a line between crops belongs to none).
         for (size_t i = 0; i < boxes.size(); ++i)
           if (top[i] >= 0 && cy >= top[i] && cy < top[i] + crops[i].rows) {
-            std::unique_ptr<char[]> text(it->GetUTF8Text(tesseract::RIL_TEXTLINE));
-            std::string s = text ? text.get() : "";
-            s.erase(std::remove_if(s.begin(), s.end(), [](char c) { return c == '\n' || c == '\r' || c == '\t'; }),
-                    s.end());
-            out[i] += s;
+            out[i] += WithoutLineBreaks(std::unique_ptr<char[]>(it->GetUTF8Text(tesseract::RIL_TEXTLINE)));
             break;
           }
       } while (it->Next(tesseract::RIL_TEXTLINE));

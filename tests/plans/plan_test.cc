@@ -520,6 +520,22 @@ EvalResult ScoreAgainstItsStorey(const samples::World& w, const PlanResult& r) {
   return Evaluate(w.building, r.building, eo);
 }
 
+// A generated world and the plan pipeline run on its photo and OSM file, for its plan storey.
+struct GeneratedRun {
+  samples::World world;
+  OsmData osm;
+  PlanOptions opt;
+  PlanResult result;
+};
+GeneratedRun RunOnGeneratedWorld(const samples::WorldOptions& wo, Report* report) {
+  GeneratedRun g;
+  g.world = samples::GenerateWorld(wo);
+  g.osm = ReadOsmFromString(g.world.osm_xml, "n.osm");
+  g.opt.storey = g.world.plan_storey;
+  g.result = RunPlanPipeline(g.world.photo_jpg, "photo.jpg", &g.osm, g.opt, report);
+  return g;
+}
+
 // Worlds that once went wrong, each for a reason of its own (regression floors, far below
 // what they score now): 13, a scale-bar label misread five times too long, fitted to a small
 // neighbour; 14, a sheet whose side edges were not traced, rectified 8 % too long from an
@@ -528,12 +544,10 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
   for (const auto& [seed, min_recall] : std::vector<std::pair<uint64_t, double>>{{13, 0.5}, {14, 0.8}, {15, 0.6}}) {
     samples::WorldOptions wo;
     wo.seed = seed;
-    const samples::World w = samples::GenerateWorld(wo);
-    const OsmData osm = ReadOsmFromString(w.osm_xml, "n.osm");
-    PlanOptions opt;
-    opt.storey = w.plan_storey;
     Report report;
-    const PlanResult r = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report);
+    const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
+    const samples::World& w = g.world;
+    const PlanResult& r = g.result;
     ASSERT_TRUE(r.georeferenced) << seed;
     EXPECT_EQ(r.osm_building, w.osm_building_key) << seed;
     const EvalResult e = ScoreAgainstItsStorey(w, r);
@@ -546,12 +560,12 @@ TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
   samples::WorldOptions wo;
   wo.seed = 5;
   wo.photo_megapixels = 12;
-  const samples::World w = samples::GenerateWorld(wo);
-  const OsmData osm = ReadOsmFromString(w.osm_xml, "n.osm");
-  PlanOptions opt;
-  opt.storey = w.plan_storey;
   Report report;
-  const PlanResult r = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report);
+  const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
+  const samples::World& w = g.world;
+  const OsmData& osm = g.osm;
+  PlanOptions opt = g.opt;
+  const PlanResult& r = g.result;
   ASSERT_TRUE(r.georeferenced);
   EXPECT_EQ(r.osm_building, w.osm_building_key);
   const EvalResult e = ScoreAgainstItsStorey(w, r);
