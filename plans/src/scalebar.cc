@@ -82,6 +82,10 @@ ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
     // measured to its end, however long the filled half is).
     const cv::Rect b = extend(b0);
     if (b.width < 0.03 * e.dark.cols || b.height * 6 > b.width) continue;
+    // A graphic scale is a short part of the sheet's width; ink across a third of it is a
+    // frame, a title rule or a wall (and reading its strip, thousands of pixels long scaled
+    // to glyph height, took seconds).
+    if (b.width > e.dark.cols / 3) continue;
     const bool in_region = cv::countNonZero(outside(b)) > 0;
     if (in_region && !stands_alone(b)) continue;
     bars.push_back({b, b.width > 1.3 * b0.width, in_region});

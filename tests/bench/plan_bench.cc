@@ -54,7 +54,10 @@ int main(int argc, char** argv) {
   const long rss_before = PeakRssKb();
   std::vector<double> total;
   std::map<std::string, std::vector<double>> stages;
-  for (const auto& w : worlds) {
+  nlohmann::json per_photo = nlohmann::json::array();
+  for (size_t k = 0; k < worlds.size(); ++k) {
+    const auto& w = worlds[k];
+    nlohmann::json one = {{"seed", 1001 + k}};
     const OsmData osm = ReadOsmFromString(w.osm_xml, "n.osm");
     PlanOptions opt;
     opt.storey = w.plan_storey;
@@ -62,11 +65,16 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       const PlanResult r = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report);
-      for (const auto& t : r.timings) stages[t.stage].push_back(t.ms);
+      for (const auto& t : r.timings) {
+        stages[t.stage].push_back(t.ms);
+        one["stages_ms"][t.stage] = t.ms;
+      }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "seed failed: %s\n", e.what());
     }
     total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    one["total_ms"] = total.back();
+    per_photo.push_back(one);
   }
   const long rss = PeakRssKb();
   std::printf("indoorkit plan, %d photos of %.0f MP\n%-14s %10s %10s %10s\n", seeds, mp, "stage", "median_ms", "p90_ms", "max_ms");
@@ -83,6 +91,7 @@ int main(int argc, char** argv) {
   j["total_ms"] = {{"median", Percentile(total, 0.5)}, {"p90", Percentile(total, 0.9)}, {"max", Percentile(total, 1.0)}};
   j["peak_rss_mb"] = rss / 1024.0;
   j["rss_before_mb"] = rss_before / 1024.0;
+  j["per_photo"] = per_photo;  // where one photo's time went
   if (!json_out.empty()) std::ofstream(json_out) << j.dump(1) << "\n";
   return 0;
 }
