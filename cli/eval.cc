@@ -110,6 +110,8 @@ void PrintResult(const EvalResult& r) {
             << "georeference        " << (r.georeferenced ? "" : "(not georeferenced) ") << "centroid error "
             << F(r.centroid_error_m, 3) << " m, rotation error " << F(r.rotation_error_deg, 3) << " deg\n"
             << "storey height error " << F(r.storey_height_error_m, 3) << " m\n"
+            << "you are here        " << r.viewpoints_found << " found of " << r.viewpoints_true << ", position error "
+            << F(r.viewpoint_error_m, 3) << " m, facing error " << F(r.viewpoint_facing_error_deg, 1) << " deg\n"
             << "doors: " << r.doors.matched << " matched of " << r.doors.true_count << " true, " << r.doors.pred_count
             << " predicted; recall " << F(r.doors.recall, 3) << ", precision " << F(r.doors.precision, 3)
             << ", mean error " << F(r.doors.mean_error_m, 3) << " m\n";
@@ -134,8 +136,8 @@ struct Mean {
 
 struct Agg {
   int worlds = 0;
-  Mean recall, precision, miou, kind, ref, brms, cerr, rerr, herr, drec, dprec, gen, pred, eval;
-  int true_spaces = 0, merged = 0, split = 0, poor = 0, absent = 0;
+  Mean recall, precision, miou, kind, ref, brms, cerr, rerr, herr, drec, dprec, gen, pred, eval, verr, vface;
+  int true_spaces = 0, merged = 0, split = 0, poor = 0, absent = 0, views_true = 0, views_found = 0;
   void Add(const Row& w) {
     ++worlds;
     true_spaces += w.r.spaces.true_count;
@@ -143,6 +145,10 @@ struct Agg {
     split += w.r.spaces.missed_split;
     poor += w.r.spaces.missed_poor;
     absent += w.r.spaces.missed_absent;
+    views_true += w.r.viewpoints_true;
+    views_found += w.r.viewpoints_found;
+    verr.Add(w.r.viewpoint_error_m);
+    vface.Add(w.r.viewpoint_facing_error_deg);
     recall.Add(w.r.spaces.recall);
     precision.Add(w.r.spaces.precision);
     miou.Add(w.r.spaces.mean_iou);
@@ -165,7 +171,8 @@ struct Agg {
             {"centroid_error_m", n(cerr)}, {"rotation_error_deg", n(rerr)}, {"storey_height_error_m", n(herr)},
             {"door_recall", n(drec)}, {"door_precision", n(dprec)}, {"generate_ms", n(gen)},
             {"predict_ms", n(pred)}, {"evaluate_ms", n(eval)}, {"true_spaces", true_spaces},
-            {"missed", {{"merged", merged}, {"split", split}, {"poor", poor}, {"absent", absent}}}};
+            {"missed", {{"merged", merged}, {"split", split}, {"poor", poor}, {"absent", absent}}},
+            {"viewpoint", {{"true_count", views_true}, {"found", views_found}, {"error_m", n(verr)}, {"facing_error_deg", n(vface)}}}};
   }
 };
 
@@ -192,6 +199,13 @@ void PrintTable(const std::map<std::string, Agg>& by_style, const Agg& all) {
   };
   for (const auto& [s, a] : by_style) missed(s, a);
   missed("all", all);
+  std::cout << "\nyou-are-here marker (found of true, mean position error m, mean facing error deg):\n";
+  auto views = [](const std::string& name, const Agg& a) {
+    std::cout << std::left << std::setw(8) << name << std::right << std::setw(7) << a.views_found << " of " << std::setw(4)
+              << a.views_true << std::setw(9) << F(a.verr.Get(), 3) << std::setw(8) << F(a.vface.Get(), 1) << "\n";
+  };
+  for (const auto& [s, a] : by_style) views(s, a);
+  views("all", all);
 }
 
 }  // namespace

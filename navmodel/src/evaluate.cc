@@ -168,6 +168,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   int kind_ok = 0, ref_ok = 0;
   double door_err_sum = 0;
   double height_err = kNaN;
+  double view_err_sum = 0, facing_err_sum = 0;
   std::vector<std::pair<Vec2, Vec2>> centroid_pairs;  // truth, pred
   std::vector<double> pair_weights;
 
@@ -203,6 +204,15 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
     ++res.storeys_matched;
     const double he = std::abs(ps->height_m - ts.height_m);
     height_err = std::isnan(height_err) ? he : std::max(height_err, he);
+    if (ts.viewpoint) {
+      ++res.viewpoints_true;
+      if (ps->viewpoint) {
+        ++res.viewpoints_found;
+        view_err_sum += (to_truth(ps->viewpoint->position) - ts.viewpoint->position).norm();
+        const double df = std::fmod(std::abs(ps->viewpoint->facing_deg - ts.viewpoint->facing_deg), 360.0);
+        facing_err_sum += std::min(df, 360.0 - df);
+      }
+    }
 
     std::vector<Polygon> pp;
     std::vector<const Space*> psp;
@@ -318,6 +328,8 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   s.ref_accuracy = s.true_with_ref ? double(ref_ok) / s.true_with_ref : kNaN;
   res.boundary_rms_m = samples ? std::sqrt(sq_sum / double(samples)) : kNaN;
   res.storey_height_error_m = height_err;
+  res.viewpoint_error_m = res.viewpoints_found ? view_err_sum / res.viewpoints_found : kNaN;
+  res.viewpoint_facing_error_deg = res.viewpoints_found ? facing_err_sum / res.viewpoints_found : kNaN;
   auto& d = res.doors;
   d.recall = d.true_count ? double(d.matched) / d.true_count : kNaN;
   d.precision = d.pred_count ? double(d.matched) / d.pred_count : kNaN;
@@ -388,6 +400,11 @@ std::string EvalResultToJson(const EvalResult& r) {
       {"centroid_error_m", num(r.centroid_error_m)},
       {"rotation_error_deg", num(r.rotation_error_deg)},
       {"storey_height_error_m", num(r.storey_height_error_m)},
+      {"viewpoint",
+       {{"true_count", r.viewpoints_true},
+        {"found", r.viewpoints_found},
+        {"error_m", num(r.viewpoint_error_m)},
+        {"facing_error_deg", num(r.viewpoint_facing_error_deg)}}},
       {"doors",
        {{"true_count", r.doors.true_count},
         {"pred_count", r.doors.pred_count},

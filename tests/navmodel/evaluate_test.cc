@@ -172,6 +172,22 @@ TEST(Evaluate, StoreyHeightAndRefs) {
   EXPECT_NEAR(r.spaces.ref_accuracy, 0.5, 1e-12);  // one of the two refs is wrong
 }
 
+TEST(Evaluate, YouAreHereMarkerIsScored) {
+  Building t = test::TwoRoomBuilding();
+  t.storeys[0].viewpoint = Viewpoint{Vec2(2, 3), 350};
+  Building p = t;
+  p.storeys[0].viewpoint = Viewpoint{Vec2(2, 4.5), 10};
+  const EvalResult r = Evaluate(p, t);
+  EXPECT_EQ(r.viewpoints_true, 1);
+  EXPECT_EQ(r.viewpoints_found, 1);
+  EXPECT_NEAR(r.viewpoint_error_m, 1.5, 1e-9);
+  EXPECT_NEAR(r.viewpoint_facing_error_deg, 20.0, 1e-9);  // across north
+  p.storeys[0].viewpoint.reset();
+  const EvalResult none = Evaluate(p, t);
+  EXPECT_EQ(none.viewpoints_found, 0);
+  EXPECT_TRUE(std::isnan(none.viewpoint_error_m));
+}
+
 TEST(Evaluate, FramesMeetThroughWgs84) {
   // The same building described from another origin 30 m away must still score perfectly.
   const Building t = test::TwoRoomBuilding();

@@ -55,6 +55,12 @@ struct EvalResult {
   double centroid_error_m = 0;     ///< mean offset of matched spaces (else footprint centroids); NaN if unavailable
   double rotation_error_deg = 0;   ///< NaN if unavailable
   double storey_height_error_m = 0;  ///< max over matched storeys; NaN if none
+  /// The you-are-here marker: over matched storeys whose truth has a viewpoint, how many the
+  /// prediction has, and the mean position (m) and facing (deg) errors of those; NaN if none.
+  int viewpoints_true = 0;
+  int viewpoints_found = 0;
+  double viewpoint_error_m = 0;
+  double viewpoint_facing_error_deg = 0;
   DoorMetrics doors;
   int storeys_true = 0;
   int storeys_matched = 0;
