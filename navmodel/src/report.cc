@@ -85,6 +85,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanSpaceRepaired, "PLAN_SPACE_REPAIRED", "a space outline that touched itself was reduced to its largest simple loop, or a hole touching the outline was dropped"},
     {Code::kPlanNorthArrow, "PLAN_NORTH_ARROW", "a north arrow was read; it decides between footprint orientations that fit equally well"},
     {Code::kPlanSheetFrame, "PLAN_SHEET_FRAME", "the quadrilateral found was a frame round the sheet; the sheet inside it was cut out"},
+    {Code::kPlanPanelsCut, "PLAN_PANELS_CUT", "thin-line panels (legend, instructions) closed into the plan region outside the building's shell were cut off it"},
     {Code::kExportNotGeoreferenced, "EXPORT_NOT_GEOREFERENCED", "the model has no georeference: coordinates are written in the local frame, without a CRS"},
     {Code::kExportSpaceSkipped, "EXPORT_SPACE_SKIPPED", "a space whose polygon collapses at the written precision was left out of the export"},
     {Code::kExportOpeningSkipped, "EXPORT_OPENING_SKIPPED", "an opening that fits no wall face of its spaces was left out of the export"},

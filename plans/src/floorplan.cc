@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "indoorkit/navmodel/error.h"
+#include "indoorkit/navmodel/io.h"
 #include "stages.h"
 
 namespace indoorkit::plans {
@@ -192,6 +193,79 @@ std::vector<cv::Point> LargestContour(const cv::Mat1b& mask, cv::Point offset = 
 }
 }  // namespace
 
+namespace {
+// Panels printed close beside the plan (instructions, legend tables) are closed into its
+// region across a paper gap of about the closing size, and their frames and cells become
+// spaces. A panel is a framed box drawn in thin lines, clear of the building's shell (the
+// thickest strokes): a piece of ink whose bounding box its own lines outline, lying outside
+// the convex hull of the long thick strokes. Such boxes are cut off the region with all they
+// hold. A wing drawn thin (a façade of windows, pale walls) is no such box: its walls run on
+// into the rest of the building.
+void TrimThinInkPanels(PlanRegion* pr, int long_side, int closing_px) {
+  const cv::Mat1b ink = pr->raw(pr->box);
+  const int kt = std::max(3, int(0.5 * pr->exterior_wall_px));
+  cv::Mat1b core;
+  cv::morphologyEx(ink, core, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kt, kt)));
+  // An exterior wall drawn dashed (windows) is a row of short thick pieces: joined first.
+  const int kj = 2 * kt + 1;
+  cv::morphologyEx(core, core, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kj, kj)));
+  std::vector<cv::Point> pts;
+  {
+    cv::Mat1i l, st;
+    cv::Mat c;
+    const int n = cv::connectedComponentsWithStats(core, l, st, c, 8, CV_32S);
+    // Long strokes only: a bold numeral in a panel survives the opening too.
+    const int min_len = std::max(3 * kt, int(0.03 * std::max(pr->box.width, pr->box.height)));
+    for (int i = 1; i < n; ++i) {
+      const int x = st(i, cv::CC_STAT_LEFT), y = st(i, cv::CC_STAT_TOP), w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
+      if (std::max(w, h) < min_len) continue;
+      for (const cv::Point p : {cv::Point(x, y), cv::Point(x + w, y), cv::Point(x, y + h), cv::Point(x + w, y + h)}) pts.push_back(p);
+    }
+  }
+  if (pts.size() < 3) return;
+  std::vector<cv::Point> hull;
+  cv::convexHull(pts, hull);
+  cv::Mat1b shell = cv::Mat1b::zeros(pr->box.size());
+  cv::fillConvexPoly(shell, hull, 255);
+  cv::dilate(shell, shell, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kt + 1, 2 * kt + 1)));
+  cv::Mat1i l, st;
+  cv::Mat c;
+  const int n = cv::connectedComponentsWithStats(ink, l, st, c, 8, CV_32S);
+  const int min_side = int(0.03 * long_side);
+  cv::Mat1b cut = cv::Mat1b::zeros(ink.size());
+  for (int i = 1; i < n; ++i) {
+    const cv::Rect bb(st(i, cv::CC_STAT_LEFT), st(i, cv::CC_STAT_TOP), st(i, cv::CC_STAT_WIDTH), st(i, cv::CC_STAT_HEIGHT));
+    if (std::min(bb.width, bb.height) < min_side) continue;
+    // Beside the shell, not round it (a building outline whose only thick strokes are a
+    // stair block drawn filled is a box of thin lines too).
+    if (cv::countNonZero(shell(bb)) > 0) continue;
+    const cv::Mat1b mine = l(bb) == i;
+    // Outlined: ink of its own within 3 px of nearly all of its box's border.
+    cv::Mat1b near;
+    cv::dilate(mine, near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7)));
+    int border = 0, on = 0;
+    for (int x = 0; x < bb.width; ++x)
+      for (const int y : {0, bb.height - 1}) ++border, on += near(y, x) > 0;
+    for (int y = 1; y + 1 < bb.height; ++y)
+      for (const int x : {0, bb.width - 1}) ++border, on += near(y, x) > 0;
+    if (on < 0.9 * border) continue;
+    // With the paper between it and the building, which the closing filled.
+    const cv::Rect gap = cv::Rect(bb.x - closing_px, bb.y - closing_px, bb.width + 2 * closing_px, bb.height + 2 * closing_px) &
+                         cv::Rect(0, 0, cut.cols, cut.rows);
+    cut(gap).setTo(255);
+  }
+  cut &= pr->region(pr->box) & ~shell;
+  const int cut_px = cv::countNonZero(cut);
+  if (cut_px == 0) return;
+  // Panels hold less of the ink than the plan: if not, the shell found is no building's.
+  if (cv::countNonZero(ink & cut) > 0.4 * cv::countNonZero(ink)) return;
+  pr->region(pr->box).setTo(0, cut);
+  pr->raw(pr->box).setTo(0, cut);
+  pr->trimmed_px = cut_px;
+  pr->box = cv::boundingRect(pr->region);
+}
+}  // namespace
+
 PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   opt.Check();
   PlanRegion pr;
@@ -257,6 +331,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   const double half_thick = vals.empty() ? 3 : vals[size_t(0.985 * (vals.size() - 1))];
   pr.exterior_wall_px = std::max(3.0, 2 * half_thick);
   pr.px_per_m_estimate = pr.exterior_wall_px / opt.exterior_wall_m;
+  TrimThinInkPanels(&pr, long_side, kc0);
   // The first footprint guess: the region closed over about 2.5 m (exits, rows of windows),
   // its outer contour.
   {
@@ -808,7 +883,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   }
   if (report && dropped)
     report->Add(Code::kPlanSpaceDropped, Severity::kInfo, "spaces", "",
-                std::to_string(dropped) + " regions below " + std::to_string(opt.min_space_area_m2) + " m2 not taken as spaces");
+                std::to_string(dropped) + " regions below " + FormatFixed(opt.min_space_area_m2, 2) + " m2 not taken as spaces");
   if (report && courtyards)
     report->Add(Code::kPlanCourtyard, Severity::kInfo, "spaces", "", std::to_string(courtyards) + " courtyard(s)");
 
@@ -822,6 +897,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::imwrite(d + "/dark.png", e.dark);
     cv::imwrite(d + "/colour.png", e.colour);
     cv::imwrite(d + "/raw.png", raw);
+    cv::imwrite(d + "/region.png", pr.region);
     cv::imwrite(d + "/balanced.png", e.balanced);
     cv::Mat3b lab(sl.size(), cv::Vec3b(0, 0, 0));
     for (int y = 0; y < sl.rows; ++y)
@@ -907,45 +983,89 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     fp.doors = std::move(kept);
   }
 
-  // You are here: a red blob that is not a square sign.
+  // You are here: a red blob that is not a square sign, nor part of one.
   {
     const cv::Mat3b& hsv = e.hsv;
-    cv::Mat1b red;
-    cv::inRange(hsv, cv::Scalar(0, 110, 80), cv::Scalar(8, 255, 255), red);
-    cv::Mat1b red2;
-    cv::inRange(hsv, cv::Scalar(172, 110, 80), cv::Scalar(180, 255, 255), red2);
+    // Red as the symbol stages take it (SignBlobs' hue classes, the colour mask's saturation):
+    // a narrower band lost a small marker's ring, blurred to an orange-red.
+    cv::Mat1b red, red2;
+    const int smin = int(opt.colour_saturation_min * 255);
+    cv::inRange(hsv, cv::Scalar(0, smin, 70), cv::Scalar(11, 255, 255), red);
+    cv::inRange(hsv, cv::Scalar(160, smin, 70), cv::Scalar(180, 255, 255), red2);
     red |= red2;
     red &= fp.inside;
     cv::Mat1i rl, rs;
     cv::Mat rc;
     const int rn = cv::connectedComponentsWithStats(red, rl, rs, rc, 8, CV_32S);
-    double best = 0;
+    struct Blob {
+      cv::Rect box;
+      int area;
+      double fill;
+      bool square_sign;
+      cv::Point centre;  // of the largest inscribed circle
+      double inscribed;  // its radius
+    };
+    std::vector<Blob> blobs;
     for (int i = 1; i < rn; ++i) {
       const int a = rs(i, cv::CC_STAT_AREA);
       const int w = rs(i, cv::CC_STAT_WIDTH), h = rs(i, cv::CC_STAT_HEIGHT);
-      if (a < 0.04 * s * s || w > 3 * s || h > 3 * s) continue;
-      const double fill = double(a) / (w * h);
-      // Circles fill 0.785 of their box, a circle with a wedge less; signs near 1 (minus the
-      // white pictogram, which leaves holes).
+      // (Up to 5 m: a marker drawn touching a sign is one blob with it.)
+      if (a < 0.04 * s * s || w > 5 * s || h > 5 * s) continue;
       const cv::Rect box(rs(i, cv::CC_STAT_LEFT), rs(i, cv::CC_STAT_TOP), w, h);
       cv::Mat1b m = rl(box) == i;
+      // A square sign's convex hull is its box, whatever its pictogram leaves of the red
+      // inside (telephone signs, 0.7-0.8 of their box red, were taken for the marker on a
+      // real plan); a disc's hull fills 0.785 of its box, a pin with its wedge less. (Not the
+      // sign's corners: signs printed with a white rim or round corners leave them pale.)
+      double hull_fill = 0;
       {
-        // Fill the white centre dot: the marker's centre is the largest inscribed circle.
-        std::vector<std::vector<cv::Point>> cs;
-        cv::Mat1b tmp = m.clone();
-        cv::findContours(tmp, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-        cv::drawContours(m, cs, -1, 255, cv::FILLED);
+        std::vector<cv::Point> pts;
+        cv::findNonZero(m, pts);
+        std::vector<cv::Point> hull;
+        cv::convexHull(pts, hull);
+        hull_fill = (cv::contourArea(hull) + 0.5 * cv::arcLength(hull, true)) / (w * h);
       }
+      const bool square_sign = w > 6 && h > 6 && hull_fill > 0.85;
+      {
+        // Fill the white centre dot (small and round; a pictogram is neither): the marker's
+        // centre is then the centre of the largest inscribed circle.
+        std::vector<std::vector<cv::Point>> cs;
+        std::vector<cv::Vec4i> hier;
+        cv::Mat1b tmp = m.clone();
+        cv::findContours(tmp, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+        for (size_t c = 0; c < cs.size(); ++c) {
+          if (hier[c][3] < 0) continue;
+          const double ha = cv::contourArea(cs[c]), hp = cv::arcLength(cs[c], true);
+          if (ha < M_PI * 0.16 * s * s && hp > 0 && 4 * M_PI * ha / (hp * hp) > 0.6)
+            cv::drawContours(m, cs, int(c), 255, cv::FILLED);
+        }
+      }
+      // (Padded with paper: the transform takes what lies beyond the image for red.)
+      cv::Mat1b padded;
+      cv::copyMakeBorder(m, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
       cv::Mat1f mdt;
-      cv::distanceTransform(m, mdt, cv::DIST_L2, 3);
-      double maxv;
+      cv::distanceTransform(padded, mdt, cv::DIST_L2, 3);
       cv::Point at;
-      cv::minMaxLoc(mdt, nullptr, &maxv, nullptr, &at);
-      const double score = (fill < 0.8 ? 1.0 : 0.2) * a;
-      if (fill < 0.82 && score > best) {
+      double inscribed = 0;
+      cv::minMaxLoc(mdt, nullptr, &inscribed, nullptr, &at);
+      at -= cv::Point(1, 1);
+      // Circles fill 0.785 of their box, a circle with a wedge less; signs near 1 (minus the
+      // white pictogram, which leaves holes).
+      blobs.push_back({box, a, double(a) / (w * h), square_sign, box.tl() + at, inscribed});
+    }
+    double best = 0;
+    for (const Blob& b : blobs) {
+      if (b.square_sign || b.fill >= 0.82) continue;
+      // A ring or a flame inside a sign's red frame (a fire-alarm sign) is the sign's.
+      const cv::Point mid = b.box.tl() + cv::Point(b.box.width / 2, b.box.height / 2);
+      if (std::any_of(blobs.begin(), blobs.end(), [&](const Blob& o) { return o.square_sign && o.box.contains(mid); })) continue;
+      // The marker is a disc (a pin, a dot): the widest red, where the glyphs of its red
+      // label, as many pixels, are strokes (the largest blob was a word's letters).
+      const double score = b.inscribed;
+      if (score > best) {
         best = score;
         fp.you_are_here = true;
-        fp.you_are_here_px = cv::Point2d(box.x + at.x, box.y + at.y);
+        fp.you_are_here_px = cv::Point2d(b.centre);
       }
     }
     if (!fp.you_are_here && report)

@@ -467,6 +467,73 @@ TEST(PlanStages, ThinAppendageIsNoPartOfTheOutline) {
   EXPECT_GT(bb.br().x, 1490);
 }
 
+TEST(PlanStages, PanelsPrintedBelowThePlanAreCutOffItsRegion) {
+  // An instruction panel and a legend table framed in thin lines 20 px below the outer wall
+  // (the region is closed over ~28 px here): taken in, their frames and cells were spaces.
+  // They are cut off; the two rooms stay the only spaces.
+  cv::Mat3b img = TwoRoomSheet();
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(300, 1020, 560, 240), k, 2);
+  for (int y = 1080; y < 1260; y += 60) cv::line(img, cv::Point(300, y), cv::Point(860, y), k, 2);
+  cv::line(img, cv::Point(420, 1080), cv::Point(420, 1260), k, 2);
+  cv::rectangle(img, cv::Rect(900, 1020, 600, 240), k, 2);
+  for (int y = 1070; y < 1250; y += 36)
+    cv::putText(img, "- legend entry", cv::Point(960, y), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  cv::putText(img, "1", cv::Point(330, 1130), cv::FONT_HERSHEY_SIMPLEX, 1.6, k, 4, cv::LINE_AA);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  EXPECT_GT(region.trimmed_px, 0);
+  EXPECT_LT(cv::boundingRect(region.outline).br().y, 1019) << "the outline reaches the panels";
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 2u);
+  for (const auto& sp : fp.spaces) EXPECT_LT(cv::boundingRect(sp.rings[0]).br().y, 1019);
+}
+
+TEST(PlanStages, WingDrawnInThinLinesStaysInTheRegion) {
+  // A wing whose walls are drawn thin (a façade of windows) beside the thick-walled main
+  // block: its walls run on into the block's, so it is no panel and stays.
+  cv::Mat3b img = TwoRoomSheet();
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(1500, 200, 500, 400), k, 2);
+  cv::line(img, cv::Point(1750, 200), cv::Point(1750, 600), k, 2);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  EXPECT_EQ(region.trimmed_px, 0);
+  EXPECT_GT(cv::boundingRect(region.outline).br().x, 1990);
+}
+
+TEST(PlanStages, YouAreHereIsTheRoundMarkerNotASign) {
+  // Red signs (a telephone whose pictogram reaches the rim, a fire-alarm button: a red frame
+  // round a red ring) and the round marker with its wedge: the marker is found, and without
+  // it nothing is.
+  auto sheet = [](bool marker) {
+    cv::Mat3b img = TwoRoomSheet();
+    const cv::Scalar red(30, 30, 220), white(250, 250, 250);
+    cv::rectangle(img, cv::Rect(400, 300, 40, 40), red, cv::FILLED);
+    cv::rectangle(img, cv::Rect(410, 310, 20, 30), white, cv::FILLED);  // to the rim
+    cv::rectangle(img, cv::Rect(1000, 300, 40, 40), red, 4);
+    cv::circle(img, cv::Point(1020, 320), 10, red, 3);
+    if (marker) {
+      const std::vector<cv::Point> wedge = {{700, 640}, {690, 670}, {710, 670}};
+      cv::fillConvexPoly(img, wedge, red, cv::LINE_AA);
+      cv::circle(img, cv::Point(700, 670), 12, red, cv::FILLED, cv::LINE_AA);
+      cv::circle(img, cv::Point(700, 670), 5, white, cv::FILLED, cv::LINE_AA);
+    }
+    return img;
+  };
+  ExtractOptions opt;
+  for (const bool marker : {true, false}) {
+    const plans::Enhanced en = plans::Enhance(sheet(marker), opt);
+    Report r;
+    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+    EXPECT_EQ(fp.you_are_here, marker);
+    if (marker && fp.you_are_here) EXPECT_LT(cv::norm(fp.you_are_here_px - cv::Point2d(700, 670)), 4.0);
+  }
+}
+
 TEST(PlanStages, EmptyCourtyardIsAHoleOfTheRegion) {
   // A ring of rooms around an empty courtyard: the region's outline has it as a hole.
   cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));

@@ -57,7 +57,22 @@ TEST(PlanRealData, BothRealPlansGiveAPlausibleModel) {
     EXPECT_FALSE(r.georeferenced);
     EXPECT_GT(report.Count(Code::kPlanNotGeoreferenced), 0u);
     EXPECT_FALSE(r.overlay_png.empty());
+    // Neither marks the viewer in red (a green sign, a black dot): no red sign is claimed.
+    EXPECT_FALSE(r.building.storeys[0].viewpoint.has_value()) << f;
   }
+}
+
+TEST(PlanRealData, PanelsBelowTheRenderedPlanAreNoSpaces) {
+  // The product render has an instruction panel and a legend table framed in thin lines a few
+  // pixels below the plan; they were closed into its region (37 spaces, ten in the panels).
+  // Looked at: the plan itself holds 24-27 spaces at this resolution.
+  const std::string path = test::SharedPath("data/plans/ermakovss/plan-evakuacii-pri-pozhare.jpg");
+  Report report;
+  const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
+  EXPECT_GT(report.Count(Code::kPlanPanelsCut), 0u);
+  ASSERT_EQ(r.building.storeys.size(), 1u);
+  EXPECT_LE(r.building.storeys[0].spaces.size(), 30u);
+  EXPECT_GE(r.building.storeys[0].spaces.size(), 20u);
 }
 
 }  // namespace

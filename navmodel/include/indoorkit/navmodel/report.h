@@ -85,6 +85,7 @@ enum class Code : int {
   kPlanSpaceRepaired = 1414,
   kPlanNorthArrow = 1415,
   kPlanSheetFrame = 1416,
+  kPlanPanelsCut = 1417,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
