@@ -109,7 +109,8 @@ void PrintResult(const EvalResult& r) {
             << "boundary RMS        " << F(r.boundary_rms_m, 3) << " m\n"
             << "georeference        " << (r.georeferenced ? "" : "(not georeferenced) ") << "centroid error "
             << F(r.centroid_error_m, 3) << " m, rotation error " << F(r.rotation_error_deg, 3) << " deg\n"
-            << "storey height error " << F(r.storey_height_error_m, 3) << " m\n"
+            << "storey height error " << F(r.storey_height_error_m, 3) << " m (where stairs are drawn "
+            << F(r.storey_height_error_stairs_m, 3) << " m)\n"
             << "you are here        " << r.viewpoints_found << " found of " << r.viewpoints_true << ", position error "
             << F(r.viewpoint_error_m, 3) << " m, facing error " << F(r.viewpoint_facing_error_deg, 1) << " deg\n"
             << "doors: " << r.doors.matched << " matched of " << r.doors.true_count << " true, " << r.doors.pred_count
@@ -136,7 +137,7 @@ struct Mean {
 
 struct Agg {
   int worlds = 0;
-  Mean recall, precision, miou, kind, ref, brms, cerr, rerr, herr, drec, dprec, gen, pred, eval, verr, vface;
+  Mean recall, precision, miou, kind, ref, brms, cerr, rerr, herr, herr_stairs, drec, dprec, gen, pred, eval, verr, vface;
   int true_spaces = 0, merged = 0, split = 0, poor = 0, absent = 0, views_true = 0, views_found = 0;
   void Add(const Row& w) {
     ++worlds;
@@ -158,6 +159,7 @@ struct Agg {
     cerr.Add(w.r.centroid_error_m);
     rerr.Add(w.r.rotation_error_deg);
     herr.Add(w.r.storey_height_error_m);
+    herr_stairs.Add(w.r.storey_height_error_stairs_m);
     drec.Add(w.r.doors.recall);
     dprec.Add(w.r.doors.precision);
     gen.Add(w.gen_ms);
@@ -169,6 +171,7 @@ struct Agg {
     return {{"worlds", worlds}, {"recall", n(recall)}, {"precision", n(precision)}, {"mean_iou", n(miou)},
             {"kind_accuracy", n(kind)}, {"ref_accuracy", n(ref)}, {"boundary_rms_m", n(brms)},
             {"centroid_error_m", n(cerr)}, {"rotation_error_deg", n(rerr)}, {"storey_height_error_m", n(herr)},
+            {"storey_height_error_stairs_m", n(herr_stairs)},
             {"door_recall", n(drec)}, {"door_precision", n(dprec)}, {"generate_ms", n(gen)},
             {"predict_ms", n(pred)}, {"evaluate_ms", n(eval)}, {"true_spaces", true_spaces},
             {"missed", {{"merged", merged}, {"split", split}, {"poor", poor}, {"absent", absent}}},
@@ -180,13 +183,13 @@ void PrintTable(const std::map<std::string, Agg>& by_style, const Agg& all) {
   std::cout << std::left << std::setw(8) << "style" << std::right << std::setw(7) << "worlds" << std::setw(8) << "recall"
             << std::setw(8) << "prec" << std::setw(7) << "mIoU" << std::setw(7) << "kind" << std::setw(7) << "ref"
             << std::setw(9) << "bRMS_m" << std::setw(9) << "cent_m" << std::setw(8) << "rot_d" << std::setw(8)
-            << "hgt_m" << std::setw(8) << "doorR" << std::setw(9) << "gen_ms" << std::setw(9) << "pred_ms" << "\n";
+            << "hgt_m" << std::setw(8) << "hgtS_m" << std::setw(8) << "doorR" << std::setw(9) << "gen_ms" << std::setw(9) << "pred_ms" << "\n";
   auto line = [](const std::string& name, const Agg& a) {
     std::cout << std::left << std::setw(8) << name << std::right << std::setw(7) << a.worlds << std::setw(8)
               << F(a.recall.Get(), 3) << std::setw(8) << F(a.precision.Get(), 3) << std::setw(7) << F(a.miou.Get(), 3)
               << std::setw(7) << F(a.kind.Get(), 3) << std::setw(7) << F(a.ref.Get(), 3) << std::setw(9)
               << F(a.brms.Get(), 3) << std::setw(9) << F(a.cerr.Get(), 3) << std::setw(8) << F(a.rerr.Get(), 2)
-              << std::setw(8) << F(a.herr.Get(), 3) << std::setw(8) << F(a.drec.Get(), 3) << std::setw(9)
+              << std::setw(8) << F(a.herr.Get(), 3) << std::setw(8) << F(a.herr_stairs.Get(), 3) << std::setw(8) << F(a.drec.Get(), 3) << std::setw(9)
               << F(a.gen.Get(), 0) << std::setw(9) << F(a.pred.Get(), 0) << "\n";
   };
   for (const auto& [s, a] : by_style) line(s, a);

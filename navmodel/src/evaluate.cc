@@ -167,7 +167,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   double iou_sum = 0;
   int kind_ok = 0, ref_ok = 0;
   double door_err_sum = 0;
-  double height_err = kNaN;
+  double height_err = kNaN, height_err_stairs = kNaN;
   double view_err_sum = 0, facing_err_sum = 0;
   std::vector<std::pair<Vec2, Vec2>> centroid_pairs;  // truth, pred
   std::vector<double> pair_weights;
@@ -204,6 +204,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
     ++res.storeys_matched;
     const double he = std::abs(ps->height_m - ts.height_m);
     height_err = std::isnan(height_err) ? he : std::max(height_err, he);
+    if (!ts.stairs.empty()) height_err_stairs = std::isnan(height_err_stairs) ? he : std::max(height_err_stairs, he);
     if (ts.viewpoint) {
       ++res.viewpoints_true;
       if (ps->viewpoint) {
@@ -328,6 +329,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   s.ref_accuracy = s.true_with_ref ? double(ref_ok) / s.true_with_ref : kNaN;
   res.boundary_rms_m = samples ? std::sqrt(sq_sum / double(samples)) : kNaN;
   res.storey_height_error_m = height_err;
+  res.storey_height_error_stairs_m = height_err_stairs;
   res.viewpoint_error_m = res.viewpoints_found ? view_err_sum / res.viewpoints_found : kNaN;
   res.viewpoint_facing_error_deg = res.viewpoints_found ? facing_err_sum / res.viewpoints_found : kNaN;
   auto& d = res.doors;
@@ -400,6 +402,7 @@ std::string EvalResultToJson(const EvalResult& r) {
       {"centroid_error_m", num(r.centroid_error_m)},
       {"rotation_error_deg", num(r.rotation_error_deg)},
       {"storey_height_error_m", num(r.storey_height_error_m)},
+      {"storey_height_error_stairs_m", num(r.storey_height_error_stairs_m)},
       {"viewpoint",
        {{"true_count", r.viewpoints_true},
         {"found", r.viewpoints_found},

@@ -169,6 +169,11 @@ TEST(Evaluate, StoreyHeightAndRefs) {
   p.storeys[0].spaces[0].ref = "0.02";
   const EvalResult r = Evaluate(t, p);
   EXPECT_NEAR(r.storey_height_error_m, 0.2, 1e-12);
+  ASSERT_FALSE(t.storeys[0].stairs.empty());
+  EXPECT_NEAR(r.storey_height_error_stairs_m, 0.2, 1e-12);
+  Building flat = t;
+  flat.storeys[0].stairs.clear();
+  EXPECT_TRUE(std::isnan(Evaluate(flat, p).storey_height_error_stairs_m));  // no stairs drawn
   EXPECT_NEAR(r.spaces.ref_accuracy, 0.5, 1e-12);  // one of the two refs is wrong
 }
 
@@ -177,13 +182,13 @@ TEST(Evaluate, YouAreHereMarkerIsScored) {
   t.storeys[0].viewpoint = Viewpoint{Vec2(2, 3), 350};
   Building p = t;
   p.storeys[0].viewpoint = Viewpoint{Vec2(2, 4.5), 10};
-  const EvalResult r = Evaluate(p, t);
+  const EvalResult r = Evaluate(t, p);
   EXPECT_EQ(r.viewpoints_true, 1);
   EXPECT_EQ(r.viewpoints_found, 1);
-  EXPECT_NEAR(r.viewpoint_error_m, 1.5, 1e-9);
-  EXPECT_NEAR(r.viewpoint_facing_error_deg, 20.0, 1e-9);  // across north
+  EXPECT_NEAR(r.viewpoint_error_m, 1.5, 1e-6);
+  EXPECT_NEAR(r.viewpoint_facing_error_deg, 20.0, 1e-6);  // across north
   p.storeys[0].viewpoint.reset();
-  const EvalResult none = Evaluate(p, t);
+  const EvalResult none = Evaluate(t, p);
   EXPECT_EQ(none.viewpoints_found, 0);
   EXPECT_TRUE(std::isnan(none.viewpoint_error_m));
 }

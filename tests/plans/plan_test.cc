@@ -530,7 +530,9 @@ TEST(PlanStages, YouAreHereIsTheRoundMarkerNotASign) {
     Report r;
     const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
     EXPECT_EQ(fp.you_are_here, marker);
-    if (marker && fp.you_are_here) EXPECT_LT(cv::norm(fp.you_are_here_px - cv::Point2d(700, 670)), 4.0);
+    if (marker && fp.you_are_here) {
+      EXPECT_LT(cv::norm(fp.you_are_here_px - cv::Point2d(700, 670)), 4.0);
+    }
   }
 }
 
@@ -621,6 +623,19 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
     EXPECT_GT(e.spaces.recall, min_recall) << seed;
     EXPECT_LT(e.boundary_rms_m, 0.4) << seed;
   }
+}
+
+TEST(PlanPipeline, StairsDrawnDenselyGiveTheStoreyHeight) {
+  // World 24 (cad, drawn at ~19 px/m): two dog-leg staircases of 24 steps (4.46 m storey)
+  // whose treads, 5 px apart, the ink mask fills into solid blocks. Counted from the
+  // brightness along the run they give the height; not found, it was the 3 m default.
+  samples::WorldOptions wo;
+  wo.seed = 24;
+  Report report;
+  const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
+  ASSERT_TRUE(g.result.georeferenced);
+  const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
+  EXPECT_LT(e.storey_height_error_stairs_m, 0.3);
 }
 
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {

@@ -55,6 +55,9 @@ struct EvalResult {
   double centroid_error_m = 0;     ///< mean offset of matched spaces (else footprint centroids); NaN if unavailable
   double rotation_error_deg = 0;   ///< NaN if unavailable
   double storey_height_error_m = 0;  ///< max over matched storeys; NaN if none
+  /// The same over matched storeys whose truth has stairs (where a plan can show the height:
+  /// issue 3's target); NaN if none has.
+  double storey_height_error_stairs_m = 0;
   /// The you-are-here marker: over matched storeys whose truth has a viewpoint, how many the
   /// prediction has, and the mean position (m) and facing (deg) errors of those; NaN if none.
   int viewpoints_true = 0;
