@@ -535,50 +535,6 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
 
 }  // namespace
 
-namespace {
-// Treads in a block of brightness (a flight the ink mask filled in): along each axis, the mean
-// brightness across the block's middle half; its dips are the tread lines. Returns the steps
-// (lines - 1) along the axis whose dips are regular at a tread's spacing (0.18-0.40 m, the
-// middle half of the spacings within 30 % of the median), 0 if neither is; *run_x tells
-// whether that axis is x.
-int TreadsInBrightness(const cv::Mat1b& gray, double s, bool* run_x) {
-  int best = 0;
-  for (int axis = 0; axis < 2; ++axis) {
-    const cv::Rect mid = axis == 0 ? cv::Rect(0, gray.rows / 4, gray.cols, std::max(1, gray.rows / 2))
-                                   : cv::Rect(gray.cols / 4, 0, std::max(1, gray.cols / 2), gray.rows);
-    cv::Mat1f prof;
-    cv::reduce(gray(mid), prof, axis == 0 ? 0 : 1, cv::REDUCE_AVG, CV_32F);
-    prof = prof.reshape(1, 1);
-    if (prof.cols < 8) continue;
-    // A dip: darker than both neighbours' maxima within half the smallest tread by a margin.
-    const int half = std::max(1, int(0.09 * s));
-    std::vector<int> at;
-    for (int k = half; k + half < prof.cols; ++k) {
-      float lo = prof(0, k), hi_l = 0, hi_r = 0;
-      bool is_min = true;
-      for (int d = 1; d <= half; ++d) {
-        is_min = is_min && prof(0, k) <= prof(0, k - d) && prof(0, k) < prof(0, k + d);
-        hi_l = std::max(hi_l, prof(0, k - d));
-        hi_r = std::max(hi_r, prof(0, k + d));
-      }
-      if (is_min && std::min(hi_l, hi_r) - lo > 4.0f) at.push_back(k);
-    }
-    if (at.size() < 6) continue;
-    std::vector<int> gaps;
-    for (size_t k = 1; k < at.size(); ++k) gaps.push_back(at[k] - at[k - 1]);
-    std::sort(gaps.begin(), gaps.end());
-    const double median = gaps[gaps.size() / 2];
-    if (median / s < 0.18 || median / s > 0.40) continue;
-    if (gaps[3 * gaps.size() / 4] - gaps[gaps.size() / 4] > 0.3 * median) continue;
-    if (int(at.size()) - 1 > best) {
-      best = int(at.size()) - 1;
-      *run_x = axis == 0;
-    }
-  }
-  return best;
-}
-}  // namespace
-
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
                              Report* report) {
   opt.Check();
@@ -844,28 +800,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       cv::Mat1b give = cv::Mat1b::zeros(walls.size());
       give(box).setTo(255);
       stair_free |= give & ~thick_walls;
-    }
-    // Flights drawn so densely (a tread every 4-6 px on a plan drawn small) that blur and
-    // the ink mask fill them into one solid block: no wall is that thick in both directions.
-    // The treads are still a comb in the brightness along the run.
-    const int kb = std::max(5, int(std::lround(0.7 * s))) | 1;
-    cv::Mat1b blocks;
-    cv::morphologyEx(walls, blocks, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kb, kb)));
-    const int kn = cv::connectedComponentsWithStats(blocks, bl, bs, bc, 8, CV_32S);
-    for (int i = 1; i < kn; ++i) {
-      const cv::Rect box(bs(i, cv::CC_STAT_LEFT), bs(i, cv::CC_STAT_TOP), bs(i, cv::CC_STAT_WIDTH), bs(i, cv::CC_STAT_HEIGHT));
-      if (bs(i, cv::CC_STAT_AREA) < 0.8 * box.area() || std::max(box.width, box.height) < 1.5 * s) continue;
-      if (std::any_of(fp.stairs.begin(), fp.stairs.end(), [&](const FloorPlanPx::StairPx& o) { return (o.box & box).area() > 0; }))
-        continue;
-      bool along_x = true;
-      const int steps_run = TreadsInBrightness(e.gray(box), s, &along_x);
-      if (steps_run < 4) continue;
-      FloorPlanPx::StairPx st;
-      st.box = box;
-      // Two flights side by side, as above.
-      st.steps = steps_run * ((along_x ? box.height : box.width) / s > 1.8 ? 2 : 1);
-      fp.stairs.push_back(st);
-      stair_free(box).setTo(255, bl(box) == i);
     }
   }
 
@@ -1230,4 +1164,3 @@ std::vector<EscapeRoutePx> ExtractEscapeRoutes(const Enhanced& e, const FloorPla
 }
 
 }  // namespace indoorkit::plans
-

@@ -206,21 +206,11 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
 
   Storey s;
   s.index = opt.storey;
-  // Storey height from the counted steps (the median staircase), else the default. Fewer
-  // steps than rise 2.2 m are one flight of a stair that turns at a landing (its other flight
-  // not told apart): no storey is that low, so the flight climbs half of it.
+  // Storey height from the counted steps (the median staircase), else the default.
   std::vector<int> steps;
-  int halves = 0;
   for (const auto& st : fp.stairs)
-    if (st.steps >= 8 && st.steps <= 40) {
-      const bool half = st.steps * opt.riser_m < 2.2;
-      halves += half;
-      steps.push_back(st.steps * (half ? 2 : 1));
-    }
+    if (st.steps >= 8 && st.steps <= 40) steps.push_back(st.steps);
   std::sort(steps.begin(), steps.end());
-  if (halves)
-    rep->Add(Code::kPlanStoreyHeightAssumed, Severity::kInfo, "stairs", "",
-             std::to_string(halves) + " staircase(s) of fewer steps than rise 2.2 m taken as one flight of two");
   if (!steps.empty()) {
     s.height_m = steps[steps.size() / 2] * opt.riser_m;
   } else {

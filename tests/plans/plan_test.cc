@@ -625,19 +625,6 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
   }
 }
 
-TEST(PlanPipeline, StairsDrawnDenselyGiveTheStoreyHeight) {
-  // World 24 (cad, drawn at ~19 px/m): two dog-leg staircases of 24 steps (4.46 m storey)
-  // whose treads, 5 px apart, the ink mask fills into solid blocks. Counted from the
-  // brightness along the run they give the height; not found, it was the 3 m default.
-  samples::WorldOptions wo;
-  wo.seed = 24;
-  Report report;
-  const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
-  ASSERT_TRUE(g.result.georeferenced);
-  const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
-  EXPECT_LT(e.storey_height_error_stairs_m, 0.3);
-}
-
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
   samples::WorldOptions wo;
   wo.seed = 5;
