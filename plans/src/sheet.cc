@@ -289,6 +289,29 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
     double on = 0;
     for (const auto& p : c) on += std::abs(cv::pointPolygonTest(q, p, true)) < 4.0;
     if (on < 0.6 * c.size()) continue;
+    // ... and every side of it: a note pinned beside the frame joins its contour, and the
+    // hull's quad then has a side along no edge at all (rectified, the plan was sheared out
+    // of the image).
+    {
+      const cv::Rect bb = cv::boundingRect(c) - cv::Point(5, 5) + cv::Size(10, 10);
+      cv::Mat1b line = cv::Mat1b::ones(bb.size()) * 255;
+      for (const auto& p : c) line(p.y - bb.y, p.x - bb.x) = 0;
+      cv::Mat1f dist;
+      cv::distanceTransform(line, dist, cv::DIST_L2, 3);
+      bool followed = true;
+      for (int k = 0; k < 4 && followed; ++k) {
+        const cv::Point2d a = q[size_t(k)], b = q[size_t((k + 1) % 4)];
+        int near = 0;
+        constexpr int kSamples = 20;
+        for (int t = 1; t < kSamples; ++t) {
+          const cv::Point2d p = a + (b - a) * (double(t) / kSamples);
+          const int x = int(std::lround(p.x)) - bb.x, y = int(std::lround(p.y)) - bb.y;
+          near += x >= 0 && y >= 0 && x < dist.cols && y < dist.rows && dist(y, x) < 4.0f;
+        }
+        followed = near >= 0.5 * (kSamples - 1);
+      }
+      if (!followed) continue;
+    }
     cv::Mat1b mask = cv::Mat1b::zeros(small.size());
     cv::fillConvexPoly(mask, q, 255);
     const double bright = cv::mean(gray, mask)[0];
@@ -444,3 +467,4 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
 }
 
 }  // namespace indoorkit::plans
+

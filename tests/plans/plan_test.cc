@@ -88,6 +88,26 @@ TEST(PlanStages, SheetRectificationRecoversAKnownQuad) {
   EXPECT_NEAR(double(box.width) / box.height, 1.0, 0.03);
 }
 
+TEST(PlanStages, NotePinnedBesideTheSheetIsNoPartOfIt) {
+  // A sheet in a red frame, a white note sticking out from behind the frame's right edge: the
+  // note's outline joins the frame's, and the hull of both is a quadrilateral too, larger and
+  // as bright, with one side along no edge (rectified, the plan was sheared out of the image:
+  // "no plan drawing found"). The frame's own quad is taken.
+  cv::Mat3b sheet(707, 1000, cv::Vec3b(60, 40, 170));
+  cv::rectangle(sheet, cv::Rect(40, 40, 920, 627), cv::Scalar(250, 250, 250), cv::FILLED);
+  cv::rectangle(sheet, cv::Rect(300, 200, 300, 300), cv::Scalar(0, 0, 0), 12);
+  const std::vector<cv::Point2f> src = {{0, 0}, {1000, 0}, {1000, 707}, {0, 707}};
+  const std::vector<cv::Point2f> dst = {{180, 140}, {950, 150}, {970, 700}, {200, 760}};
+  cv::Mat3b photo(900, 1200, cv::Vec3b(120, 110, 100));
+  cv::rectangle(photo, cv::Rect(900, 520, 200, 160), cv::Scalar(245, 245, 245), cv::FILLED);  // the note
+  cv::warpPerspective(sheet, photo, cv::getPerspectiveTransform(src, dst), photo.size(), cv::INTER_LINEAR,
+                      cv::BORDER_TRANSPARENT);
+  Report r;
+  const plans::SheetResult res = plans::FindAndRectifySheet(photo, SheetOptions{}, &r);
+  ASSERT_TRUE(res.found);
+  for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 6.0) << i;
+}
+
 TEST(PlanStages, SheetInAFrameIsCutOutOfItWithItsOwnAspect) {
   // An A-series sheet (1.414) in a black frame 50 px wide all round: the frame's outline is
   // the bright quad's (1.373); the sheet's aspect is the sheet's, with a dark title band
