@@ -17,6 +17,7 @@ std::function<int()> SetupPlan(CLI::App* app) {
     std::string photo, osm, building, near, out, scale;
     int storey = 0, min_label_px = 12;
     double riser = 0.17, height = 3.0;
+    bool timings = false;
   };
   auto a = std::make_shared<Args>();
   app->add_option("PHOTO", a->photo, "Photo or scan of the evacuation plan (JPEG or PNG)")->required();
@@ -30,6 +31,8 @@ std::function<int()> SetupPlan(CLI::App* app) {
   app->add_option("--min-label-px", a->min_label_px,
                   "Room labels lower than this (rectified sheet px) are not read; 8 reads small labels too, ~12 ms each")
       ->check(CLI::Range(4, 200));
+  app->add_flag("--timings", a->timings,
+               "Write each stage's time (ms) into report.json; without it the same inputs give byte-identical files");
   app->add_option("-o,--output", a->out, "Output directory")->required();
   app->footer(
       "Writes model.indoor.json, model.geojson, overlay.png and report.json into the directory.\n"
@@ -44,6 +47,7 @@ std::function<int()> SetupPlan(CLI::App* app) {
     opt.storey = a->storey;
     opt.riser_m = a->riser;
     opt.extract.min_label_px = a->min_label_px;
+    opt.report_timings = a->timings;
     opt.storey_height_m = a->height;
     opt.georef.building_id = a->building;
     if (!a->building.empty() && !a->near.empty()) throw CheckError("give --building or --near, not both");

@@ -378,9 +378,11 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
                        {"iou", res.match_iou}, {"residual_m", res.match_residual_m},
                        {"runner_up", res.runner_up}, {"runner_up_score", res.runner_up_score},
                        {"m_per_px", res.scale_m_per_px}, {"rotation_deg", sim.angle * 180 / M_PI}};
-  json tm = json::object();
-  for (const auto& x : res.timings) tm[x.stage] = x.ms;
-  j["timings_ms"] = tm;
+  if (opt.report_timings) {
+    json tm = json::object();
+    for (const auto& x : res.timings) tm[x.stage] = x.ms;
+    j["timings_ms"] = tm;
+  }
   json findings = json::array();
   for (const auto& f : rep->findings())
     findings.push_back({{"code", int(f.code)}, {"name", CodeName(f.code)}, {"severity", SeverityName(f.severity)},

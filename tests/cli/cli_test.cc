@@ -153,6 +153,20 @@ TEST(Cli, PlanWritesFourFilesOrNothing) {
   for (const char* f : {"model.indoor.json", "model.geojson", "overlay.png", "report.json"})
     EXPECT_TRUE(std::filesystem::exists(dir / ("out/" + std::string(f)))) << f;
   EXPECT_NE(r.out.find("georeferenced on"), std::string::npos) << r.out;
+  // The same inputs and options give byte-identical files; stage times only on request.
+  {
+    auto read = [&](const std::string& f) {
+      std::ifstream in(dir / f, std::ios::binary);
+      return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    const std::string args = "plan " + (dir / "w/photo.jpg") + " --osm " + (dir / "w/neighbourhood.osm");
+    ASSERT_EQ(Cli(args + " -o " + (dir / "again")).exit_code, 0);
+    for (const char* f : {"model.indoor.json", "model.geojson", "overlay.png", "report.json"})
+      EXPECT_EQ(read("out/" + std::string(f)), read("again/" + std::string(f))) << f;
+    EXPECT_EQ(read("out/report.json").find("timings_ms"), std::string::npos);
+    ASSERT_EQ(Cli(args + " --timings -o " + (dir / "timed")).exit_code, 0);
+    EXPECT_TRUE(nlohmann::json::parse(read("timed/report.json")).contains("timings_ms"));
+  }
   // Without OSM it still extracts, and says it is not georeferenced.
   r = Cli("plan " + (dir / "w/photo.jpg") + " -o " + (dir / "out2"));
   EXPECT_EQ(r.exit_code, 0) << r.out;

@@ -66,6 +66,9 @@ struct PlanOptions {
   double riser_m = 0.17;
   /// Without OSM: metres per rectified-sheet pixel (0 = unknown: the model is in pixels/100).
   double scale_m_per_px = 0;
+  /// Write each stage's time into report.json (`timings_ms`). Off by default: the outputs of
+  /// the same inputs and options are byte-identical, and times are not.
+  bool report_timings = false;
   void Check() const;
 };
 
@@ -84,7 +87,7 @@ struct PlanResult {
   double scale_m_per_px = 0;           ///< of the rectified sheet
   std::vector<PlanStageTiming> timings;
   std::vector<uint8_t> overlay_png;
-  std::string report_json;             ///< stages, residuals, timings, findings
+  std::string report_json;             ///< stages, residuals, findings (timings on request)
 };
 
 /// Throws ParseError / UnsupportedFormatError for unreadable images (naming `name`), and
