@@ -999,7 +999,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     const int rn = cv::connectedComponentsWithStats(red, rl, rs, rc, 8, CV_32S);
     struct Blob {
       cv::Rect box;
-      int area;
       double fill;
       bool square_sign;
       cv::Point centre;  // of the largest inscribed circle
@@ -1051,7 +1050,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       at -= cv::Point(1, 1);
       // Circles fill 0.785 of their box, a circle with a wedge less; signs near 1 (minus the
       // white pictogram, which leaves holes).
-      blobs.push_back({box, a, double(a) / (w * h), square_sign, box.tl() + at, inscribed});
+      blobs.push_back({box, double(a) / (w * h), square_sign, box.tl() + at, inscribed});
     }
     double best = 0;
     for (const Blob& b : blobs) {

@@ -467,4 +467,3 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
 }
 
 }  // namespace indoorkit::plans
-
