@@ -34,6 +34,10 @@ void ExtractOptions::Check() const {
 namespace indoorkit::plans {
 
 namespace {
+// Red among the signal colours (OpenCV hue, 0-180): [0, kRedHueEnd) and [kRedHueStart, 180].
+// The sign search and the you-are-here marker take red alike.
+constexpr int kRedHueEnd = 12, kRedHueStart = 160;
+
 // Hairlines that blur leaves only 1-3 % below the paper (about 4 grey levels): averaged over
 // 31 px along an axis they still dip clearly, but so do the horizontal strokes of glyphs,
 // smeared into streaks as long as the window. A line is dark at nearly every pixel along
@@ -394,7 +398,7 @@ cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Mat3b& hsv, int min_satur
       // of its colour below, the neutral paper's hue means nothing.
       if (!c[x] || h[x][1] < min_saturation) continue;
       const int hu = h[x][0];
-      o[x] = hu < 12 || hu >= 160 ? 1 : hu < 35 ? 2 : hu < 90 ? 3 : 4;
+      o[x] = hu < kRedHueEnd || hu >= kRedHueStart ? 1 : hu < 35 ? 2 : hu < 90 ? 3 : 4;
     }
   }
   // Signs are printed at a size on paper, not in metres: on a plan drawn small a sign
@@ -990,8 +994,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // a narrower band lost a small marker's ring, blurred to an orange-red.
     cv::Mat1b red, red2;
     const int smin = int(opt.colour_saturation_min * 255);
-    cv::inRange(hsv, cv::Scalar(0, smin, 70), cv::Scalar(11, 255, 255), red);
-    cv::inRange(hsv, cv::Scalar(160, smin, 70), cv::Scalar(180, 255, 255), red2);
+    cv::inRange(hsv, cv::Scalar(0, smin, 70), cv::Scalar(kRedHueEnd - 1, 255, 255), red);
+    cv::inRange(hsv, cv::Scalar(kRedHueStart, smin, 70), cv::Scalar(180, 255, 255), red2);
     red |= red2;
     red &= fp.inside;
     cv::Mat1i rl, rs;
@@ -1048,8 +1052,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       double inscribed = 0;
       cv::minMaxLoc(mdt, nullptr, &inscribed, nullptr, &at);
       at -= cv::Point(1, 1);
-      // Circles fill 0.785 of their box, a circle with a wedge less; signs near 1 (minus the
-      // white pictogram, which leaves holes).
+      // (The share of its box that is red: a disc 0.785, a pin less; a blob filling its box
+      // more than 0.82 is a solid patch, no marker.)
       blobs.push_back({box, double(a) / (w * h), square_sign, box.tl() + at, inscribed});
     }
     double best = 0;

@@ -294,7 +294,7 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
     // of the image).
     {
       const cv::Rect bb = cv::boundingRect(c) - cv::Point(5, 5) + cv::Size(10, 10);
-      cv::Mat1b line = cv::Mat1b::ones(bb.size()) * 255;
+      cv::Mat1b line(bb.size(), uchar(255));
       for (const auto& p : c) line(p.y - bb.y, p.x - bb.x) = 0;
       cv::Mat1f dist;
       cv::distanceTransform(line, dist, cv::DIST_L2, 3);

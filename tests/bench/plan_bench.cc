@@ -55,9 +55,8 @@ int main(int argc, char** argv) {
   std::vector<double> total;
   std::map<std::string, std::vector<double>> stages;
   nlohmann::json per_photo = nlohmann::json::array();
-  for (size_t k = 0; k < worlds.size(); ++k) {
-    const auto& w = worlds[k];
-    nlohmann::json one = {{"seed", 1001 + k}};
+  for (const auto& w : worlds) {
+    nlohmann::json one = {{"seed", w.options.seed}};
     const OsmData osm = ReadOsmFromString(w.osm_xml, "n.osm");
     PlanOptions opt;
     opt.storey = w.plan_storey;
