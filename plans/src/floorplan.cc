@@ -376,6 +376,17 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
       if (cv::countNonZero(e.dark(bb) & m) < 0.004 * cv::countNonZero(m)) pr.holes.push_back(cs[i]);
     }
   }
+  {
+    // Islands: a block of rooms drawn inside a ring corridor wider than the closing is an
+    // ink structure of its own, enclosed by the plan's. Its ink is the plan's (its walls were
+    // lost, its rooms merged with the corridor round them); the region, which decides the
+    // outline, its courtyards and the panels, stays as it is.
+    std::vector<std::vector<cv::Point>> cs;
+    cv::findContours(pr.region(pr.box).clone(), cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::Mat1b filled = cv::Mat1b::zeros(pr.box.size());
+    cv::drawContours(filled, cs, -1, 255, cv::FILLED);
+    pr.raw(pr.box) |= e.dark(pr.box) & filled;
+  }
   return pr;
 }
 

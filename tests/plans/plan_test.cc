@@ -259,6 +259,31 @@ TEST(PlanStages, FaintHairlinePartitionIsAWall) {
   EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 1u);
 }
 
+TEST(PlanStages, BlockOfRoomsInsideARingCorridorKeepsItsWalls) {
+  // Two rooms drawn as a block inside a ring corridor 7.5 m wide (20 px/m): the block is an
+  // ink structure of its own, not joined to the outer walls by the region's closing. Its
+  // walls are the plan's: the ring corridor and the two rooms.
+  cv::Mat3b img(700, 1200, cv::Vec3b(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 10);
+  cv::rectangle(img, cv::Rect(250, 250, 700, 200), k, 4);
+  cv::line(img, cv::Point(600, 250), cv::Point(600, 450), k, 4);
+  cv::line(img, cv::Point(150, 170), cv::Point(1050, 170), cv::Scalar(60, 160, 30), 5);  // the route
+  cv::putText(img, "C1", cv::Point(400, 365), cv::FONT_HERSHEY_SIMPLEX, 1.2, k, 3, cv::LINE_AA);
+  cv::putText(img, "C2", cv::Point(750, 365), cv::FONT_HERSHEY_SIMPLEX, 1.2, k, 3, cv::LINE_AA);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  {
+    ExtractOptions opt;
+    const plans::Enhanced en = plans::Enhance(img, opt);
+    Report r;
+    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 20.0, opt, &r);
+    int corridors = 0;
+    for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
+    EXPECT_EQ(fp.spaces.size(), 3u);
+    EXPECT_EQ(corridors, 1);
+  }
+}
+
 TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
   // A plan drawn small (12 px/m) with camera noise. The partitions above a 1.2 m corridor are
   // 2 % below the paper (5 grey levels, under the enhancement's faint-line test), those below
