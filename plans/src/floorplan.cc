@@ -380,12 +380,23 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     // Islands: a block of rooms drawn inside a ring corridor wider than the closing is an
     // ink structure of its own, enclosed by the plan's. Its ink is the plan's (its walls were
     // lost, its rooms merged with the corridor round them); the region, which decides the
-    // outline, its courtyards and the panels, stays as it is.
+    // outline, its courtyards and the panels, stays as it is. Only structures of walls' size
+    // (4 m, as the wall network's long pieces): a sign standing alone in a corridor of the
+    // real render is an island too, and its rim, bridged, cut the corridor.
     std::vector<std::vector<cv::Point>> cs;
     cv::findContours(pr.region(pr.box).clone(), cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
     cv::Mat1b filled = cv::Mat1b::zeros(pr.box.size());
     cv::drawContours(filled, cs, -1, 255, cv::FILLED);
-    pr.raw(pr.box) |= e.dark(pr.box) & filled;
+    cv::Mat1b islands = closed0(pr.box) & filled & ~pr.region(pr.box);
+    cv::Mat1i il, is;
+    cv::Mat ic;
+    const int ni = cv::connectedComponentsWithStats(islands, il, is, ic, 8, CV_32S);
+    const double min_side = 4.0 * pr.px_per_m_estimate;
+    for (int i = 1; i < ni; ++i)
+      if (std::max(is(i, cv::CC_STAT_WIDTH), is(i, cv::CC_STAT_HEIGHT)) >= min_side) {
+        const cv::Rect b(is(i, cv::CC_STAT_LEFT), is(i, cv::CC_STAT_TOP), is(i, cv::CC_STAT_WIDTH), is(i, cv::CC_STAT_HEIGHT));
+        pr.raw(pr.box)(b) |= e.dark(pr.box)(b) & (il(b) == i);
+      }
   }
   return pr;
 }
