@@ -86,6 +86,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanNorthArrow, "PLAN_NORTH_ARROW", "a north arrow was read; it decides between footprint orientations that fit equally well"},
     {Code::kPlanSheetFrame, "PLAN_SHEET_FRAME", "the quadrilateral found was a frame round the sheet; the sheet inside it was cut out"},
     {Code::kPlanPanelsCut, "PLAN_PANELS_CUT", "thin-line panels (legend, instructions) closed into the plan region outside the building's shell were cut off it"},
+    {Code::kPlanSplitAtLabels, "PLAN_SPLIT_AT_LABELS", "a region holding several room labels was cut between them: a partition not drawn, or too faint to see"},
     {Code::kExportNotGeoreferenced, "EXPORT_NOT_GEOREFERENCED", "the model has no georeference: coordinates are written in the local frame, without a CRS"},
     {Code::kExportSpaceSkipped, "EXPORT_SPACE_SKIPPED", "a space whose polygon collapses at the written precision was left out of the export"},
     {Code::kExportOpeningSkipped, "EXPORT_OPENING_SKIPPED", "an opening that fits no wall face of its spaces was left out of the export"},

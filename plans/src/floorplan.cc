@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <map>
 #include <thread>
 
 #include "indoorkit/navmodel/error.h"
@@ -559,6 +561,197 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
   return paint();
 }
 
+// Room labels as seeds. A room's number is printed in its middle, one label a room; a free
+// region holding two labels side by side is two rooms whose partition is not drawn or too
+// faint for the photo (plans drawn small or pale). Labels: words of solid glyphs in the free
+// space, the tallest class of words (names set smaller under a number join its label). Each
+// such region is cut between neighbouring labels along the axis they are spread along: at the
+// column (row) between them where the paper dips most along the whole cut (the partition's
+// remains), or midway when nothing dips. Returns the cuts; `split` counts the regions cut.
+cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free0, const std::vector<cv::Rect>& stair_boxes,
+                            double s, int* split) {
+  cv::Mat1b cuts = cv::Mat1b::zeros(free0.size());
+  *split = 0;
+  cv::Mat1b glyphs = e.dark & ~e.faint & free0;
+  for (const auto& b : stair_boxes) {
+    const cv::Rect pad = (b + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, glyphs.cols, glyphs.rows);
+    glyphs(pad).setTo(0);
+  }
+  // Glyph height: the median of the glyph-sized pieces; words join glyphs closer than half of it.
+  std::vector<int> heights;
+  {
+    cv::Mat1i gl, gs;
+    cv::Mat gc;
+    const int gn = cv::connectedComponentsWithStats(glyphs, gl, gs, gc, 8, CV_32S);
+    for (int k = 1; k < gn; ++k)
+      if (gs(k, cv::CC_STAT_HEIGHT) >= 3 && gs(k, cv::CC_STAT_AREA) >= 4 && gs(k, cv::CC_STAT_HEIGHT) <= 1.5 * s)
+        heights.push_back(gs(k, cv::CC_STAT_HEIGHT));
+  }
+  if (heights.size() < 4) return cuts;
+  std::nth_element(heights.begin(), heights.begin() + long(heights.size() / 2), heights.end());
+  const int glyph_h = heights[heights.size() / 2];
+  const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
+  cv::Mat1b joined;
+  cv::dilate(glyphs, joined, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * join + 1, 1)));
+  struct Word {
+    cv::Rect box;
+  };
+  std::vector<Word> words;
+  {
+    cv::Mat1i wl, ws;
+    cv::Mat wc;
+    const int wn = cv::connectedComponentsWithStats(joined, wl, ws, wc, 8, CV_32S);
+    for (int k = 1; k < wn; ++k) {
+      // The dilation widened the word by `join` each side.
+      const cv::Rect r(ws(k, cv::CC_STAT_LEFT) + join, ws(k, cv::CC_STAT_TOP), ws(k, cv::CC_STAT_WIDTH) - 2 * join,
+                       ws(k, cv::CC_STAT_HEIGHT));
+      if (r.width <= 0 || r.height < 3 || r.height > 3 * glyph_h || r.width < 1.2 * r.height) continue;
+      const double fill = double(cv::countNonZero(glyphs(r))) / r.area();
+      if (fill < 0.15 || fill > 0.9) continue;  // not sparse specks, not a solid bar
+      words.push_back({r});
+    }
+  }
+  if (words.size() < 2) return cuts;
+  // Numbers are the tallest class: words at least 0.7 of the 80th percentile height.
+  std::vector<int> wh;
+  for (const auto& w : words) wh.push_back(w.box.height);
+  std::sort(wh.begin(), wh.end());
+  const double tall = wh[std::min(wh.size() - 1, size_t(0.8 * double(wh.size())))];
+  // Labels: a tall word and the words stacked under or beside it.
+  std::vector<int> parent(words.size());
+  for (size_t i = 0; i < words.size(); ++i) parent[i] = int(i);
+  std::function<int(int)> find = [&](int i) { return parent[size_t(i)] == i ? i : parent[size_t(i)] = find(parent[size_t(i)]); };
+  for (size_t i = 0; i < words.size(); ++i)
+    for (size_t j = i + 1; j < words.size(); ++j) {
+      const cv::Rect& a = words[i].box;
+      const cv::Rect& b = words[j].box;
+      const int h = std::max(a.height, b.height);
+      const bool x_overlap = std::min(a.br().x, b.br().x) > std::max(a.x, b.x);
+      const bool y_overlap = std::min(a.br().y, b.br().y) > std::max(a.y, b.y);
+      const int gap_y = std::max(a.y, b.y) - std::min(a.br().y, b.br().y);
+      const int gap_x = std::max(a.x, b.x) - std::min(a.br().x, b.br().x);
+      if ((x_overlap && gap_y < h) || (y_overlap && gap_x < h)) parent[size_t(find(int(i)))] = find(int(j));
+    }
+  std::map<int, cv::Rect> label_box;
+  std::map<int, bool> label_tall;
+  for (size_t i = 0; i < words.size(); ++i) {
+    const int r = find(int(i));
+    label_box[r] = label_box.count(r) ? (label_box[r] | words[i].box) : words[i].box;
+    label_tall[r] = label_tall[r] || words[i].box.height >= 0.7 * tall;
+  }
+  std::vector<cv::Rect> labels;
+  for (const auto& [r, b] : label_box)
+    if (label_tall[r]) labels.push_back(b);
+  if (labels.size() < 2) return cuts;
+
+  const cv::Mat1b& g = e.gray;
+  const int min_run = std::max(4, int(std::lround(0.8 * s)));
+  for (int pass = 0; pass < 3; ++pass) {
+    cv::Mat1i cl;
+    const int n = cv::connectedComponents(free0 & ~cuts, cl, 4, CV_32S);
+    std::vector<std::vector<size_t>> in(static_cast<size_t>(n));
+    auto centre = [&](size_t k) { return cv::Point(labels[k].x + labels[k].width / 2, labels[k].y + labels[k].height / 2); };
+    for (size_t k = 0; k < labels.size(); ++k) {
+      const int id = cl(centre(k));
+      if (id > 0) in[size_t(id)].push_back(k);
+    }
+    bool any = false;
+    for (int id = 1; id < n; ++id) {
+      const auto& ks = in[size_t(id)];
+      if (ks.size() < 2) continue;
+      bool cut_here = false;
+      // Neighbours: rooms in a row have their labels in a row. For each label and axis, the
+      // next label along the axis whose box overlaps its own across it by half.
+      for (size_t qa : ks)
+        for (int axis = 0; axis < 2; ++axis) {
+          const bool along_x = axis == 0;
+          const cv::Rect& A = labels[qa];
+          auto lo_of = [&](const cv::Rect& r) { return along_x ? r.x : r.y; };
+          auto hi_of = [&](const cv::Rect& r) { return along_x ? r.br().x : r.br().y; };
+          auto across_overlap = [&](const cv::Rect& r, const cv::Rect& t) {
+            const int o = along_x ? std::min(r.br().y, t.br().y) - std::max(r.y, t.y)
+                                  : std::min(r.br().x, t.br().x) - std::max(r.x, t.x);
+            return o >= 0.5 * std::min(along_x ? r.height : r.width, along_x ? t.height : t.width);
+          };
+          size_t qb = labels.size();
+          for (size_t q : ks)
+            if (q != qa && lo_of(labels[q]) > hi_of(A) && across_overlap(A, labels[q]) &&
+                (qb == labels.size() || lo_of(labels[q]) < lo_of(labels[qb])))
+              qb = q;
+          if (qb == labels.size()) continue;
+          const cv::Rect& B = labels[qb];
+          // Nothing parts them yet: rooms whose partition stands and that a corridor joins
+          // through open doors are one region too, but a wall lies between their labels.
+          {
+            bool open = true;
+            cv::LineIterator it(cl, centre(qa), centre(qb), 4);
+            for (int t = 0; t < it.count && open; ++t, ++it) open = cl(it.pos()) == id && !cuts(it.pos());
+            if (!open) continue;
+          }
+          // Along the axis: between the two labels' boxes; across: the free span through
+          // the labels' row.
+          const int lo = hi_of(A) + 1, hi = lo_of(B) - 2;
+          if (hi < lo) continue;
+          const int mid_across = along_x ? (centre(qa).y + centre(qb).y) / 2 : (centre(qa).x + centre(qb).x) / 2;
+          auto free_at = [&](int along, int across) {
+            const int x = along_x ? along : across, y = along_x ? across : along;
+            return x >= 0 && y >= 0 && x < cl.cols && y < cl.rows && cl(y, x) == id && !cuts(y, x);
+          };
+          // A partition runs across a room, about as long as the room is deep: a span many
+          // times the labels' spacing runs along a corridor that joins the two rooms.
+          const double spacing = along_x ? centre(qb).x - centre(qa).x : centre(qb).y - centre(qa).y;
+          const int max_run = int(3.5 * spacing);
+          auto span = [&](int c, int* a0, int* a1) {
+            if (!free_at(c, mid_across)) return false;
+            *a0 = *a1 = mid_across;
+            while (free_at(c, *a0 - 1)) --*a0;
+            while (free_at(c, *a1 + 1)) ++*a1;
+            const int len = *a1 - *a0 + 1;
+            return len >= min_run && len <= max_run;
+          };
+          // Signal colours (a route line along a corridor) are no partition's remains: taken
+          // as paper.
+          auto px = [&](int along, int across) {
+            const int x = std::clamp(along_x ? along : across, 0, g.cols - 1);
+            const int y = std::clamp(along_x ? across : along, 0, g.rows - 1);
+            return e.colour(y, x) ? 255 : int(g(y, x));
+          };
+          int best = -1, best_a0 = 0, best_a1 = 0;
+          double best_dip = -1e9;
+          for (int c = lo; c <= hi; ++c) {
+            int a0, a1;
+            if (!span(c, &a0, &a1)) continue;
+            // The mean dip of the paper along the span, its solid ink (glyphs, arrows
+            // crossing it) and colours left out: a faint line is what is looked for.
+            double sum = 0;
+            int cnt = 0;
+            for (int t = a0; t <= a1; ++t) {
+              const int x = along_x ? c : t, y = along_x ? t : c;
+              if ((e.dark(y, x) && !e.faint(y, x)) || e.colour(y, x)) continue;
+              sum += px(c - 3, t) + px(c + 3, t) - 2 * px(c, t);
+              ++cnt;
+            }
+            if (cnt < 0.5 * (a1 - a0 + 1)) continue;
+            const double dip = sum / cnt / 2.0;
+            if (dip > best_dip) best_dip = dip, best = c, best_a0 = a0, best_a1 = a1;
+          }
+          if (best < 0) continue;
+          // The largest of some 40 candidates' noise (about 0.8 grey levels each) is near 2.
+          if (best_dip < 2) {  // nothing of the partition is left: midway between the labels
+            const int c = std::clamp(along_x ? (centre(qa).x + centre(qb).x) / 2 : (centre(qa).y + centre(qb).y) / 2, lo, hi);
+            int a0, a1;
+            if (span(c, &a0, &a1)) best = c, best_a0 = a0, best_a1 = a1;
+          }
+          for (int t = best_a0; t <= best_a1; ++t) cuts(along_x ? t : best, along_x ? best : t) = 255;
+          cut_here = true;
+        }
+      if (cut_here) ++*split, any = true;
+    }
+    if (!any) break;
+  }
+  return cuts;
+}
+
 }  // namespace
 
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
@@ -831,6 +1024,17 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
 
   // Spaces: free regions inside the outline.
   cv::Mat1b solid = (walls | fp.bridges) & ~stair_free;
+  {
+    std::vector<cv::Rect> stair_boxes;
+    for (const auto& st : fp.stairs) stair_boxes.push_back(st.box);
+    int split = 0;
+    fp.cuts = opt.split_at_labels ? SplitAtRoomLabels(e, fp.inside & ~solid, stair_boxes, s, &split)
+                                  : cv::Mat1b::zeros(walls.size());
+    solid |= fp.cuts;
+    if (report && split)
+      report->Add(Code::kPlanSplitAtLabels, Severity::kInfo, "spaces", "",
+                  std::to_string(split) + " region(s) holding several room labels cut between them (partitions not drawn or too faint)");
+  }
   cv::Mat1b free_mask = fp.inside & ~solid;
   cv::Mat1i sl, ss;
   cv::Mat sc;
@@ -918,6 +1122,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     const std::string d(dd);
     cv::imwrite(d + "/walls.png", walls);
     cv::imwrite(d + "/bridges.png", fp.bridges);
+    cv::imwrite(d + "/cuts.png", fp.cuts);
     cv::imwrite(d + "/signs.png", signs);
     cv::imwrite(d + "/hair.png", hair);
     cv::imwrite(d + "/dark.png", e.dark);

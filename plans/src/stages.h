@@ -44,6 +44,7 @@ Enhanced Enhance(const cv::Mat3b& rectified, const ExtractOptions& opt);
 struct FloorPlanPx {
   cv::Mat1b walls;           // cleaned wall mask of the building
   cv::Mat1b bridges;         // the bridging strokes added
+  cv::Mat1b cuts;            // regions cut between room labels (partitions not drawn)
   cv::Mat1b inside;          // the building's interior (closed outline)
   std::vector<cv::Point> outline;  // outer contour, rectified pixels
   double px_per_m_estimate = 0;    // from the exterior wall thickness prior

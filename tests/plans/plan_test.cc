@@ -254,6 +254,7 @@ TEST(PlanStages, FaintHairlinePartitionIsAWall) {
     EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 2u);
   }
   opt.line_dip = 0.9;
+  opt.split_at_labels = false;  // the two labels would split it too (next test)
   const plans::Enhanced en = plans::Enhance(img, opt);
   Report r;
   EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 1u);
@@ -262,7 +263,7 @@ TEST(PlanStages, FaintHairlinePartitionIsAWall) {
 TEST(PlanStages, BlockOfRoomsInsideARingCorridorKeepsItsWalls) {
   // Two rooms drawn as a block inside a ring corridor 7.5 m wide (20 px/m): the block is an
   // ink structure of its own, not joined to the outer walls by the region's closing. Its
-  // walls are the plan's: the ring corridor and the two rooms.
+  // walls are the plan's: the ring corridor and the two rooms, with or without the labels.
   cv::Mat3b img(700, 1200, cv::Vec3b(245, 245, 245));
   const cv::Scalar k(0, 0, 0);
   cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 10);
@@ -272,16 +273,73 @@ TEST(PlanStages, BlockOfRoomsInsideARingCorridorKeepsItsWalls) {
   cv::putText(img, "C1", cv::Point(400, 365), cv::FONT_HERSHEY_SIMPLEX, 1.2, k, 3, cv::LINE_AA);
   cv::putText(img, "C2", cv::Point(750, 365), cv::FONT_HERSHEY_SIMPLEX, 1.2, k, 3, cv::LINE_AA);
   cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
-  {
+  for (bool split : {true, false}) {
     ExtractOptions opt;
+    opt.split_at_labels = split;
     const plans::Enhanced en = plans::Enhance(img, opt);
     Report r;
     const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 20.0, opt, &r);
     int corridors = 0;
     for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
-    EXPECT_EQ(fp.spaces.size(), 3u);
-    EXPECT_EQ(corridors, 1);
+    EXPECT_EQ(fp.spaces.size(), 3u) << "split at labels " << split;
+    EXPECT_EQ(corridors, 1) << "split at labels " << split;
   }
+}
+
+TEST(PlanStages, RoomsWhosePartitionsAreLostAreSplitBetweenTheirLabels) {
+  // Two rows of four rooms along a 1.2 m corridor, drawn small (12 px/m) and blurred. Below
+  // the corridor the partitions are drawn; above it they are so pale that nothing of them
+  // survives (1 grey level). Each room has its number, one has a name set smaller under it.
+  // The region holding the upper four labels is cut between neighbours; a name under its
+  // number is no second room; the corridor (no label) and the rooms below are not cut.
+  cv::Mat3f img(500, 1200, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 300), k, 5);
+  cv::line(img, cv::Point(100, 240), cv::Point(1100, 240), k, 2);
+  cv::line(img, cv::Point(100, 256), cv::Point(1100, 256), k, 2);
+  cv::line(img, cv::Point(120, 248), cv::Point(1080, 248), cv::Scalar(60, 160, 30), 3);  // the route line
+  const int xs[] = {100, 330, 560, 840, 1100};  // room bounds (widths 19-23 m)
+  for (int i = 1; i < 4; ++i) {
+    cv::line(img, cv::Point(xs[i], 103), cv::Point(xs[i], 239), cv::Scalar(244, 244, 244), 1);
+    cv::line(img, cv::Point(xs[i], 257), cv::Point(xs[i], 397), cv::Scalar(120, 120, 120), 2);
+  }
+  for (int i = 0; i < 4; ++i)
+    for (int y : {175, 335}) {
+      const int cx = (xs[i] + xs[i + 1]) / 2;
+      cv::putText(img, "B1" + std::to_string(i), cv::Point(cx - 20, y), cv::FONT_HERSHEY_SIMPLEX, 0.6, k, 2, cv::LINE_AA);
+    }
+  cv::putText(img, "Lab", cv::Point((xs[1] + xs[2]) / 2 - 12, 195), cv::FONT_HERSHEY_SIMPLEX, 0.4, k, 1, cv::LINE_AA);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  cv::Mat3f noise(img.size());
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 1.5);
+  img += noise;
+  cv::Mat3b photo;
+  img.convertTo(photo, CV_8UC3);
+  auto rooms = [&](const ExtractOptions& o, std::vector<int>* upper_bounds) {
+    const plans::Enhanced en = plans::Enhance(photo, o);
+    Report r;
+    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, o), 12.0, o, &r);
+    int corridors = 0;
+    for (const auto& sp : fp.spaces) {
+      corridors += sp.kind == SpaceKind::kCorridor;
+      const cv::Rect b = cv::boundingRect(sp.rings[0]);
+      if (upper_bounds && sp.kind != SpaceKind::kCorridor && b.br().y < 245) {
+        upper_bounds->push_back(b.x);
+        upper_bounds->push_back(b.br().x);
+      }
+    }
+    return std::make_pair(int(fp.spaces.size()), corridors);
+  };
+  ExtractOptions opt;
+  std::vector<int> bounds;
+  EXPECT_EQ(rooms(opt, &bounds), std::make_pair(9, 1)) << "eight rooms and the corridor";
+  // Each cut lies between its two labels, within 1.5 m of the lost partition.
+  std::sort(bounds.begin(), bounds.end());
+  ASSERT_EQ(bounds.size(), 8u);
+  for (size_t i = 1; i < 4; ++i) EXPECT_NEAR(0.5 * (bounds[2 * i - 1] + bounds[2 * i]), xs[i], 18.0) << i;
+  opt.split_at_labels = false;
+  EXPECT_EQ(rooms(opt, nullptr).first, 6) << "without the labels the upper rooms are one space";
 }
 
 TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
@@ -321,6 +379,7 @@ TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
   };
   EXPECT_EQ(spaces(opt), std::make_pair(11, 1)) << "ten rooms and the corridor";
   opt.hairline_dip = opt.line_dip;  // the hairline test as weak as the enhancement's
+  opt.split_at_labels = false;      // (the labels would split the rooms too)
   EXPECT_EQ(spaces(opt).first, 7) << "without it the upper row of rooms is one space";
 }
 

@@ -86,6 +86,7 @@ enum class Code : int {
   kPlanNorthArrow = 1415,
   kPlanSheetFrame = 1416,
   kPlanPanelsCut = 1417,
+  kPlanSplitAtLabels = 1418,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,

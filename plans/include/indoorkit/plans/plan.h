@@ -43,6 +43,7 @@ struct ExtractOptions {
   double min_space_area_m2 = 1.2;
   double corridor_elongation = 4.5;    ///< area / width^2 above which a space is a corridor
   int min_label_px = 12;               ///< room labels lower than this (rectified px) are not read (~12 ms each)
+  bool split_at_labels = true;         ///< a region holding several room labels is cut between them
   void Check() const;
 };
 
