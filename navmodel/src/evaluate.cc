@@ -170,7 +170,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   double height_err = kNaN, height_err_stairs = kNaN;
   double view_err_sum = 0, facing_err_sum = 0;
   std::vector<std::pair<Vec2, Vec2>> centroid_pairs;  // truth, pred
-  std::vector<double> pair_weights;
+  std::vector<double> pair_weights, pair_iou;
 
   res.storeys_true = int(truth.storeys.size());
   for (const auto& ts : truth.storeys) {
@@ -281,6 +281,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
         if (!t.ref.empty() && NormaliseRef(t.ref) == NormaliseRef(p.ref)) ++ref_ok;
         centroid_pairs.push_back({Centroid(t.polygon), Centroid(pp[size_t(j)])});
         pair_weights.push_back(Area(t.polygon));
+        pair_iou.push_back(v);
       }
     }
 
@@ -346,6 +347,13 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
     // Rotation: weighted 2D Kabsch on matched space centroids when they spread enough,
     // otherwise the footprints' dominant wall axes (modulo 90 degrees). Centroid error: the
     // area-weighted mean offset of those matched spaces, else the footprints' centroids.
+    // Only spaces matched well (IoU >= 0.8) where there are three or more: a corridor
+    // matched to a part of itself at IoU 0.5 has its centroid metres off with the georeference
+    // exact, and as the largest space it carried the mean (seeds 14 and 37 read 3-5 m).
+    const size_t well = size_t(std::count_if(pair_iou.begin(), pair_iou.end(), [](double v) { return v >= 0.8; }));
+    if (well >= 3)
+      for (size_t i = 0; i < pair_iou.size(); ++i)
+        if (pair_iou[i] < 0.8) pair_weights[i] = 0;
     double wsum = 0;
     Vec2 ct(0, 0), cp(0, 0);
     for (size_t i = 0; i < centroid_pairs.size(); ++i) {
@@ -362,7 +370,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
         const Vec2 a = centroid_pairs[i].first - ct, b = centroid_pairs[i].second - cp;
         sxx += pair_weights[i] * a.dot(b);
         sxy += pair_weights[i] * (a.x() * b.y() - a.y() * b.x());
-        spread = std::max(spread, a.norm());
+        if (pair_weights[i] > 0) spread = std::max(spread, a.norm());
       }
       if (centroid_pairs.size() >= 3 && spread > 2.0) {
         res.rotation_error_deg = std::abs(std::atan2(sxy, sxx)) * 180.0 / M_PI;

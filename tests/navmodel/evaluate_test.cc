@@ -58,6 +58,21 @@ TEST(Evaluate, CentroidErrorIsWhereTheSpacesAreNotWhereTheFootprintIs) {
   EXPECT_NEAR(r.centroid_error_m, 0.4, 1e-6);
 }
 
+TEST(Evaluate, CentroidErrorIsNotMovedByASpaceMatchedToAPartOfItself) {
+  // The georeference is exact, but the corridor (the largest space) came out as a part of
+  // itself (IoU 0.65): its centroid is 1.75 m off. That is a segmentation error, shown by
+  // the IoU and the boundary RMS; the centroid error is taken from the spaces matched well.
+  const Building t = test::TwoRoomBuilding();
+  Building p = t;
+  for (auto& s : p.storeys)
+    for (auto& sp : s.spaces)
+      if (sp.kind == SpaceKind::kCorridor) sp.polygon.outer = test::Rect(0, 5.1, 6.5, 8);
+  const EvalResult r = Evaluate(t, p);
+  EXPECT_EQ(r.spaces.matched, 6);
+  EXPECT_NEAR(r.centroid_error_m, 0.0, 1e-6);
+  EXPECT_NEAR(r.rotation_error_deg, 0.0, 1e-6);
+}
+
 TEST(Evaluate, OneMetreShiftShowsAsOneMetre) {
   const Building t = test::TwoRoomBuilding();
   const EvalResult r = Evaluate(t, Shifted(t, {1.0, 0.0}));
