@@ -568,14 +568,20 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
 // such region is cut between neighbouring labels along the axis they are spread along: at the
 // column (row) between them where the paper dips most along the whole cut (the partition's
 // remains), or midway when nothing dips. Returns the cuts; `split` counts the regions cut.
-cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free0, const std::vector<cv::Rect>& stair_boxes,
+cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const std::vector<cv::Rect>& stair_boxes,
                             double s, int* split) {
-  cv::Mat1b cuts = cv::Mat1b::zeros(free0.size());
+  cv::Mat1b cuts_all = cv::Mat1b::zeros(free_all.size());
   *split = 0;
-  cv::Mat1b glyphs = e.dark & ~e.faint & free0;
+  // All on the building's box (a third of the sheet, often less).
+  const cv::Rect roi = (cv::boundingRect(free_all) - cv::Point(4, 4) + cv::Size(8, 8)) & cv::Rect(0, 0, free_all.cols, free_all.rows);
+  if (roi.area() <= 0) return cuts_all;
+  const cv::Mat1b free0 = free_all(roi), dark = e.dark(roi), faint = e.faint(roi), colour = e.colour(roi);
+  const cv::Mat1b g = e.gray(roi);
+  cv::Mat1b cuts = cuts_all(roi);
+  cv::Mat1b glyphs = dark & ~faint & free0;
   for (const auto& b : stair_boxes) {
-    const cv::Rect pad = (b + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, glyphs.cols, glyphs.rows);
-    glyphs(pad).setTo(0);
+    const cv::Rect pad = (b - roi.tl() + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, glyphs.cols, glyphs.rows);
+    if (pad.area() > 0) glyphs(pad).setTo(0);
   }
   // Glyph height: the median of the glyph-sized pieces; words join glyphs closer than half of it.
   std::vector<int> heights;
@@ -587,7 +593,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free0, const std
       if (gs(k, cv::CC_STAT_HEIGHT) >= 3 && gs(k, cv::CC_STAT_AREA) >= 4 && gs(k, cv::CC_STAT_HEIGHT) <= 1.5 * s)
         heights.push_back(gs(k, cv::CC_STAT_HEIGHT));
   }
-  if (heights.size() < 4) return cuts;
+  if (heights.size() < 4) return cuts_all;
   std::nth_element(heights.begin(), heights.begin() + long(heights.size() / 2), heights.end());
   const int glyph_h = heights[heights.size() / 2];
   const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
@@ -611,7 +617,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free0, const std
       words.push_back({r});
     }
   }
-  if (words.size() < 2) return cuts;
+  if (words.size() < 2) return cuts_all;
   // Numbers are the tallest class: words at least 0.7 of the 80th percentile height.
   std::vector<int> wh;
   for (const auto& w : words) wh.push_back(w.box.height);
@@ -642,9 +648,8 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free0, const std
   std::vector<cv::Rect> labels;
   for (const auto& [r, b] : label_box)
     if (label_tall[r]) labels.push_back(b);
-  if (labels.size() < 2) return cuts;
+  if (labels.size() < 2) return cuts_all;
 
-  const cv::Mat1b& g = e.gray;
   const int min_run = std::max(4, int(std::lround(0.8 * s)));
   for (int pass = 0; pass < 3; ++pass) {
     cv::Mat1i cl;
@@ -714,7 +719,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free0, const std
           auto px = [&](int along, int across) {
             const int x = std::clamp(along_x ? along : across, 0, g.cols - 1);
             const int y = std::clamp(along_x ? across : along, 0, g.rows - 1);
-            return e.colour(y, x) ? 255 : int(g(y, x));
+            return colour(y, x) ? 255 : int(g(y, x));
           };
           int best = -1, best_a0 = 0, best_a1 = 0;
           double best_dip = -1e9;
@@ -727,7 +732,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free0, const std
             int cnt = 0;
             for (int t = a0; t <= a1; ++t) {
               const int x = along_x ? c : t, y = along_x ? t : c;
-              if ((e.dark(y, x) && !e.faint(y, x)) || e.colour(y, x)) continue;
+              if ((dark(y, x) && !faint(y, x)) || colour(y, x)) continue;
               sum += px(c - 3, t) + px(c + 3, t) - 2 * px(c, t);
               ++cnt;
             }
@@ -749,7 +754,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free0, const std
     }
     if (!any) break;
   }
-  return cuts;
+  return cuts_all;
 }
 
 }  // namespace
