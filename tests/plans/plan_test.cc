@@ -233,6 +233,18 @@ TEST(PlanStages, NorthArrowDecidesASymmetricFootprint) {
   }
 }
 
+// A drawing as a camera leaves it: blurred, with seeded Gaussian noise, in 8 bits.
+cv::Mat3b Photographed(cv::Mat3f img, double blur_sigma, double noise_sigma, int seed) {
+  cv::GaussianBlur(img, img, cv::Size(0, 0), blur_sigma);
+  cv::Mat3f noise(img.size());
+  cv::RNG rng(static_cast<uint64_t>(seed));
+  rng.fill(noise, cv::RNG::NORMAL, 0, noise_sigma);
+  img += noise;
+  cv::Mat3b photo;
+  img.convertTo(photo, CV_8UC3);
+  return photo;
+}
+
 TEST(PlanStages, FaintHairlinePartitionIsAWall) {
   // A hairline partition a camera leaves at 85 % of the paper's brightness still splits the
   // room; with the faint-line detector off (an impossible dip) the room is one.
@@ -309,13 +321,7 @@ TEST(PlanStages, RoomsWhosePartitionsAreLostAreSplitBetweenTheirLabels) {
       cv::putText(img, "B1" + std::to_string(i), cv::Point(cx - 20, y), cv::FONT_HERSHEY_SIMPLEX, 0.6, k, 2, cv::LINE_AA);
     }
   cv::putText(img, "Lab", cv::Point((xs[1] + xs[2]) / 2 - 12, 195), cv::FONT_HERSHEY_SIMPLEX, 0.4, k, 1, cv::LINE_AA);
-  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
-  cv::Mat3f noise(img.size());
-  cv::RNG rng(7);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 1.5);
-  img += noise;
-  cv::Mat3b photo;
-  img.convertTo(photo, CV_8UC3);
+  const cv::Mat3b photo = Photographed(img, 1.0, 1.5, 7);
   auto rooms = [&](const ExtractOptions& o, std::vector<int>* upper_bounds) {
     const plans::Enhanced en = plans::Enhance(photo, o);
     Report r;
@@ -361,13 +367,7 @@ TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
   for (int x = 150; x < 1100; x += 200)
     for (int y : {175, 335})
       cv::putText(img, "B12", cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
-  cv::GaussianBlur(img, img, cv::Size(0, 0), 0.8);
-  cv::Mat3f noise(img.size());
-  cv::RNG rng(5);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 1.5);
-  img += noise;
-  cv::Mat3b photo;
-  img.convertTo(photo, CV_8UC3);
+  const cv::Mat3b photo = Photographed(img, 0.8, 1.5, 5);
   ExtractOptions opt;
   auto spaces = [&](const ExtractOptions& o) {
     const plans::Enhanced en = plans::Enhance(photo, o);
