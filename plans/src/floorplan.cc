@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <functional>
 #include <map>
 #include <thread>
 
@@ -564,10 +563,11 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
 // Room labels as seeds. A room's number is printed in its middle, one label a room; a free
 // region holding two labels side by side is two rooms whose partition is not drawn or too
 // faint for the photo (plans drawn small or pale). Labels: words of solid glyphs in the free
-// space, the tallest class of words (names set smaller under a number join its label). Each
-// such region is cut between neighbouring labels along the axis they are spread along: at the
-// column (row) between them where the paper dips most along the whole cut (the partition's
-// remains), or midway when nothing dips. Returns the cuts; `split` counts the regions cut.
+// space, the tallest class of words (names set smaller under a number join its label). Such
+// a region is cut between neighbouring labels in a row (along either axis) that nothing parts
+// yet: at the column (row) between them where the paper dips most along the whole cut (the
+// partition's remains), or midway when nothing dips. Returns the cuts; `split` counts the
+// regions cut.
 cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const std::vector<cv::Rect>& stair_boxes,
                             double s, int* split) {
   cv::Mat1b cuts_all = cv::Mat1b::zeros(free_all.size());
@@ -599,10 +599,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
   const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
   cv::Mat1b joined;
   cv::dilate(glyphs, joined, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * join + 1, 1)));
-  struct Word {
-    cv::Rect box;
-  };
-  std::vector<Word> words;
+  std::vector<cv::Rect> words;
   {
     cv::Mat1i wl, ws;
     cv::Mat wc;
@@ -614,23 +611,26 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
       if (r.width <= 0 || r.height < 3 || r.height > 3 * glyph_h || r.width < 1.2 * r.height) continue;
       const double fill = double(cv::countNonZero(glyphs(r))) / r.area();
       if (fill < 0.15 || fill > 0.9) continue;  // not sparse specks, not a solid bar
-      words.push_back({r});
+      words.push_back(r);
     }
   }
   if (words.size() < 2) return cuts_all;
   // Numbers are the tallest class: words at least 0.7 of the 80th percentile height.
   std::vector<int> wh;
-  for (const auto& w : words) wh.push_back(w.box.height);
+  for (const auto& w : words) wh.push_back(w.height);
   std::sort(wh.begin(), wh.end());
   const double tall = wh[std::min(wh.size() - 1, size_t(0.8 * double(wh.size())))];
   // Labels: a tall word and the words stacked under or beside it.
   std::vector<int> parent(words.size());
   for (size_t i = 0; i < words.size(); ++i) parent[i] = int(i);
-  std::function<int(int)> find = [&](int i) { return parent[size_t(i)] == i ? i : parent[size_t(i)] = find(parent[size_t(i)]); };
+  auto find = [&](int i) {
+    while (parent[size_t(i)] != i) i = parent[size_t(i)] = parent[size_t(parent[size_t(i)])];
+    return i;
+  };
   for (size_t i = 0; i < words.size(); ++i)
     for (size_t j = i + 1; j < words.size(); ++j) {
-      const cv::Rect& a = words[i].box;
-      const cv::Rect& b = words[j].box;
+      const cv::Rect& a = words[i];
+      const cv::Rect& b = words[j];
       const int h = std::max(a.height, b.height);
       const bool x_overlap = std::min(a.br().x, b.br().x) > std::max(a.x, b.x);
       const bool y_overlap = std::min(a.br().y, b.br().y) > std::max(a.y, b.y);
@@ -642,8 +642,8 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
   std::map<int, bool> label_tall;
   for (size_t i = 0; i < words.size(); ++i) {
     const int r = find(int(i));
-    label_box[r] = label_box.count(r) ? (label_box[r] | words[i].box) : words[i].box;
-    label_tall[r] = label_tall[r] || words[i].box.height >= 0.7 * tall;
+    label_box[r] = label_box.count(r) ? (label_box[r] | words[i]) : words[i];
+    label_tall[r] = label_tall[r] || words[i].height >= 0.7 * tall;
   }
   std::vector<cv::Rect> labels;
   for (const auto& [r, b] : label_box)
