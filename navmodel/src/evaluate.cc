@@ -349,7 +349,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
     // area-weighted mean offset of those matched spaces, else the footprints' centroids.
     // Only spaces matched well (IoU >= 0.8) where there are three or more: a corridor
     // matched to a part of itself at IoU 0.5 has its centroid metres off with the georeference
-    // exact, and as the largest space it carried the mean (seeds 14 and 37 read 3-5 m).
+    // exact, and as the largest space it carried the mean (seeds 14, 17 and 19 read 3-3.7 m).
     const size_t well = size_t(std::count_if(pair_iou.begin(), pair_iou.end(), [](double v) { return v >= 0.8; }));
     if (well >= 3)
       for (size_t i = 0; i < pair_iou.size(); ++i)
