@@ -560,6 +560,20 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
   return paint();
 }
 
+}  // namespace
+
+std::vector<cv::Rect> JoinedWords(const cv::Mat1b& glyphs, int join) {
+  cv::Mat1b joined;
+  cv::dilate(glyphs, joined, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * join + 1, 1)));
+  std::vector<std::vector<cv::Point>> cs;
+  cv::findContours(joined, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  std::vector<cv::Rect> boxes;
+  boxes.reserve(cs.size());
+  for (const auto& c : cs) boxes.push_back(cv::boundingRect(c));
+  return boxes;
+}
+
+namespace {
 // Room labels as seeds. A room's number is printed in its middle, one label a room; a free
 // region holding two labels side by side is two rooms whose partition is not drawn or too
 // faint for the photo (plans drawn small or pale). Labels: words of solid glyphs in the free
@@ -597,22 +611,13 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
   std::nth_element(heights.begin(), heights.begin() + long(heights.size() / 2), heights.end());
   const int glyph_h = heights[heights.size() / 2];
   const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
-  cv::Mat1b joined;
-  cv::dilate(glyphs, joined, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * join + 1, 1)));
   std::vector<cv::Rect> words;
-  {
-    cv::Mat1i wl, ws;
-    cv::Mat wc;
-    const int wn = cv::connectedComponentsWithStats(joined, wl, ws, wc, 8, CV_32S);
-    for (int k = 1; k < wn; ++k) {
-      // The dilation widened the word by `join` each side.
-      const cv::Rect r(ws(k, cv::CC_STAT_LEFT) + join, ws(k, cv::CC_STAT_TOP), ws(k, cv::CC_STAT_WIDTH) - 2 * join,
-                       ws(k, cv::CC_STAT_HEIGHT));
-      if (r.width <= 0 || r.height < 3 || r.height > 3 * glyph_h || r.width < 1.2 * r.height) continue;
-      const double fill = double(cv::countNonZero(glyphs(r))) / r.area();
-      if (fill < 0.15 || fill > 0.9) continue;  // not sparse specks, not a solid bar
-      words.push_back(r);
-    }
+  for (cv::Rect r : JoinedWords(glyphs, join)) {
+    r.x += join, r.width -= 2 * join;  // the glyphs' own extent
+    if (r.width <= 0 || r.height < 3 || r.height > 3 * glyph_h || r.width < 1.2 * r.height) continue;
+    const double fill = double(cv::countNonZero(glyphs(r))) / r.area();
+    if (fill < 0.15 || fill > 0.9) continue;  // not sparse specks, not a solid bar
+    words.push_back(r);
   }
   if (words.size() < 2) return cuts_all;
   // Numbers are the tallest class: words at least 0.7 of the 80th percentile height.
@@ -1028,19 +1033,18 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   }
 
   // Spaces: free regions inside the outline.
-  cv::Mat1b solid = (walls | fp.bridges) & ~stair_free;
+  cv::Mat1b free_mask = fp.inside & ~((walls | fp.bridges) & ~stair_free);
   {
     std::vector<cv::Rect> stair_boxes;
     for (const auto& st : fp.stairs) stair_boxes.push_back(st.box);
     int split = 0;
-    fp.cuts = opt.split_at_labels ? SplitAtRoomLabels(e, fp.inside & ~solid, stair_boxes, s, &split)
+    fp.cuts = opt.split_at_labels ? SplitAtRoomLabels(e, free_mask, stair_boxes, s, &split)
                                   : cv::Mat1b::zeros(walls.size());
-    solid |= fp.cuts;
+    free_mask &= ~fp.cuts;
     if (report && split)
       report->Add(Code::kPlanSplitAtLabels, Severity::kInfo, "spaces", "",
                   std::to_string(split) + " region(s) holding several room labels cut between them (partitions not drawn or too faint)");
   }
-  cv::Mat1b free_mask = fp.inside & ~solid;
   cv::Mat1i sl, ss;
   cv::Mat sc;
   const int n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);

@@ -48,7 +48,6 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
     cv::Mat1b g = glyphs_all(box) & mask;
     if (cv::countNonZero(g) < 10) continue;
     // Words: glyphs joined horizontally; the tallest word is the number (set in bold, larger).
-    cv::Mat1b words;
     // Glyph gaps scale with the glyphs: join by a fraction of the tallest glyph.
     int tallest = 0;
     {
@@ -60,12 +59,8 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
     }
     const int join = std::max(2, int(0.45 * tallest));
     (void)px_per_m;
-    cv::dilate(g, words, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * join + 1, 1)));
-    std::vector<std::vector<cv::Point>> cs;
-    cv::findContours(words, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
     cv::Rect best;
-    for (const auto& c : cs) {
-      const cv::Rect r = cv::boundingRect(c);
+    for (const cv::Rect& r : JoinedWords(g, join)) {
       if (r.height < 6 || r.width < r.height) continue;
       if (r.height > best.height || (r.height == best.height && r.width > best.width)) best = r;
     }

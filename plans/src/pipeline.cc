@@ -317,8 +317,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   {
     cv::Mat3b ov = en.balanced.clone();
     ov.setTo(cv::Scalar(60, 40, 20), fp.walls);
-    ov.setTo(cv::Scalar(255, 0, 255), fp.bridges);
-    if (!fp.cuts.empty()) ov.setTo(cv::Scalar(255, 0, 255), fp.cuts);
+    ov.setTo(cv::Scalar(255, 0, 255), fp.bridges | fp.cuts);  // what the stages added to the walls
     cv::Mat3b fill = ov.clone();
     for (const auto& sp : fp.spaces) {
       std::vector<std::vector<cv::Point>> rings = sp.rings;

@@ -87,6 +87,10 @@ struct PlanRegion {
 /// Throws InputError when there is none.
 PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt);
 
+/// Words: the glyphs of `glyphs` joined along their rows across gaps of up to 2 `join` px;
+/// each word's box as the joining leaves it (widened by `join` either side).
+std::vector<cv::Rect> JoinedWords(const cv::Mat1b& glyphs, int join);
+
 /// Walls, bridges, outline and spaces at the given scale (0: the region's estimate).
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& region, double px_per_m,
                              const ExtractOptions& opt, Report* report);
