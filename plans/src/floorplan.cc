@@ -28,6 +28,7 @@ void ExtractOptions::Check() const {
   IK_CHECK_GE(min_space_area_m2, 0);
   IK_CHECK_GT(corridor_elongation, 1);
   IK_CHECK(min_label_px >= 4 && min_label_px <= 200);
+  IK_CHECK(face_growth_px >= 0 && face_growth_px <= 10);
 }
 
 }  // namespace indoorkit
@@ -1057,6 +1058,29 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::Mat1b exterior_band;
   cv::dilate(dt > 0.35 * ext_px, exterior_band,
              cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * int(ext_px) + 5, 2 * int(ext_px) + 5)));
+  // The walls' pixels within face_growth_px of a free region, each given to its nearest
+  // region (a wall between two spaces is shared halfway).
+  cv::Mat1i grown = cv::Mat1i::zeros(sl.size());
+  const double growth = opt.face_growth_px;
+  if (growth > 0) {
+    const cv::Rect roi = (cv::boundingRect(free_mask) - cv::Point(12, 12) + cv::Size(24, 24)) & cv::Rect(0, 0, sl.cols, sl.rows);
+    if (roi.area() > 0) {
+      const cv::Mat1b nonfree = free_mask(roi) == 0;
+      cv::Mat1f gd;
+      cv::Mat1i glab;
+      cv::distanceTransform(nonfree, gd, glab, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+      double maxl = 0;
+      cv::minMaxLoc(glab, nullptr, &maxl);
+      std::vector<int> region_of(size_t(maxl) + 1, 0);
+      for (int y = 0; y < roi.height; ++y)
+        for (int x = 0; x < roi.width; ++x)
+          if (!nonfree(y, x)) region_of[size_t(glab(y, x))] = sl(roi.y + y, roi.x + x);
+      for (int y = 0; y < roi.height; ++y)
+        for (int x = 0; x < roi.width; ++x)
+          if (nonfree(y, x) && gd(y, x) <= growth && fp.inside(roi.y + y, roi.x + x))
+            grown(roi.y + y, roi.x + x) = region_of[size_t(glab(y, x))];
+    }
+  }
   int dropped = 0, courtyards = 0;
   std::vector<int> space_of(size_t(n), -1);
   for (int i = 1; i < n; ++i) {
@@ -1099,7 +1123,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     sp.width_px = 2 * maxv;
     std::vector<std::vector<cv::Point>> cs;
     std::vector<cv::Vec4i> hier;
-    cv::findContours(m, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, pad.tl());
+    cv::findContours(m | (grown(pad) == i), cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, pad.tl());
     for (size_t c = 0; c < cs.size(); ++c) {
       if (hier[c][3] >= 0 && cv::contourArea(cs[c]) < min_area_px * 0.5) continue;  // specks
       std::vector<cv::Point> a;
@@ -1132,6 +1156,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::imwrite(d + "/walls.png", walls);
     cv::imwrite(d + "/bridges.png", fp.bridges);
     cv::imwrite(d + "/cuts.png", fp.cuts);
+    cv::imwrite(d + "/inside.png", fp.inside);
     cv::imwrite(d + "/signs.png", signs);
     cv::imwrite(d + "/hair.png", hair);
     cv::imwrite(d + "/dark.png", e.dark);

@@ -298,6 +298,46 @@ TEST(PlanStages, BlockOfRoomsInsideARingCorridorKeepsItsWalls) {
   }
 }
 
+TEST(PlanStages, SpacesReachTheDrawnWallFaces) {
+  // Two rooms, an exterior wall 12 px and a partition 4 px thick, blurred as a camera does:
+  // the ink mask reaches past the walls' faces, so the free regions alone are smaller than
+  // the rooms drawn. Grown back into the walls (halfway at most), their bounds are within a
+  // pixel of the faces (here exactly on them); without the growth they are a pixel short.
+  cv::Mat3f img(600, 900, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 700, 400), k, cv::FILLED);
+  cv::rectangle(img, cv::Rect(112, 112, 676, 376), cv::Scalar(245, 245, 245), cv::FILLED);
+  cv::rectangle(img, cv::Rect(448, 112, 4, 376), k, cv::FILLED);
+  cv::putText(img, "R1", cv::Point(250, 310), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  cv::putText(img, "R2", cv::Point(590, 310), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  const cv::Mat3b photo = Photographed(img, 1.2, 1.5, 11);
+  // The rooms' pixels: x 112-447 and 452-787, y 112-487 (the contour runs through the border
+  // pixels' centres, as the one of the drawn room would).
+  const cv::Rect faces[] = {cv::Rect(112, 112, 335, 375), cv::Rect(452, 112, 335, 375)};
+  auto worst_side = [&](double growth) {
+    ExtractOptions opt;
+    opt.face_growth_px = growth;
+    const plans::Enhanced en = plans::Enhance(photo, opt);
+    Report r;
+    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 25.0, opt, &r);
+    EXPECT_EQ(fp.spaces.size(), 2u);
+    std::vector<cv::Rect> got;
+    for (const auto& sp : fp.spaces) got.push_back(cv::boundingRect(sp.rings[0]));
+    std::sort(got.begin(), got.end(), [](const cv::Rect& a, const cv::Rect& b) { return a.x < b.x; });
+    double worst = 0;
+    for (size_t i = 0; i < std::min<size_t>(2, got.size()); ++i) {
+      const cv::Rect& g = got[i];
+      const cv::Rect& f = faces[i];
+      // (boundingRect counts the last column: its br is one past the contour's last x.)
+      for (const double d : {g.x - f.x, g.y - f.y, (g.br().x - 1) - f.br().x, (g.br().y - 1) - f.br().y})
+        worst = std::max(worst, std::abs(d));
+    }
+    return worst;
+  };
+  EXPECT_LE(worst_side(ExtractOptions{}.face_growth_px), 0.5);
+  EXPECT_GE(worst_side(0.0), 1.0);
+}
+
 TEST(PlanStages, RoomsWhosePartitionsAreLostAreSplitBetweenTheirLabels) {
   // Two rows of four rooms along a 1.2 m corridor, drawn small (12 px/m) and blurred. Below
   // the corridor the partitions are drawn; above it they are so pale that nothing of them
