@@ -467,9 +467,29 @@ cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Mat3b& hsv, int min_satur
 }
 
 // Closes, row by row, the gap between two wall runs when it is at most max_gap wide not
-// counting sign pixels (a wall hidden by a sign), and at most max_total in all.
-cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, int max_gap, int max_total) {
+// counting sign pixels (a wall hidden by a sign), and at most max_total in all. A gap whose
+// both ends are faces of walls running across it (`across`: the runs along the other axis,
+// reaching `reach` pixels to one side at least) lies between two parallel walls: a corridor
+// narrower than a door gap, crossed where the partitions on either side meet it in line
+// (seed 24: its ring corridor was cut at every pair). A door lies between a wall's end and a
+// wall or a face, never between two faces.
+cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const cv::Mat1b& across, int max_gap,
+                          int max_total, int reach) {
   cv::Mat1b out = cv::Mat1b::zeros(runs.size());
+  // (Within the run's last 3 pixels: a blurred junction reaches a little past the face.)
+  auto face = [&](int x0, int y, int into) {
+    for (int t = 0; t < 3; ++t) {
+      const int x = x0 + t * into;
+      if (x < 0 || x >= across.cols) break;
+      bool up = true, down = true;
+      for (int k = 1; k <= reach && (up || down); ++k) {
+        up = up && y - k >= 0 && across(y - k, x);
+        down = down && y + k < across.rows && across(y + k, x);
+      }
+      if (up || down) return true;
+    }
+    return false;
+  };
   for (int y = 0; y < runs.rows; ++y) {
     const uchar* r = runs.ptr<uchar>(y);
     const uchar* sg = signs.ptr<uchar>(y);
@@ -478,7 +498,8 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, int max
     int open = 0;       // non-sign pixels since it
     for (int x = 0; x < runs.cols; ++x) {
       if (r[x]) {
-        if (last_end >= 0 && x - last_end - 1 > 0 && open <= max_gap && x - last_end - 1 <= max_total)
+        if (last_end >= 0 && x - last_end - 1 > 0 && open <= max_gap && x - last_end - 1 <= max_total &&
+            !(face(last_end, y, -1) && face(x, y, 1)))
           std::fill(o + last_end + 1, o + x, uchar(255));
         last_end = x;
         open = 0;
@@ -840,9 +861,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       cv::Mat1b h, v, vt, bt;
       cv::morphologyEx(w, h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
       cv::morphologyEx(w, v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
-      *bh = BridgeAlongRows(h, signs, max_gap_px, max_total);
+      // (The runs across the axis tell a wall's face from a wall's end; see BridgeAlongRows.)
+      cv::Mat1b ht;
+      cv::transpose(h, ht);
+      *bh = BridgeAlongRows(h, signs, v, max_gap_px, max_total, run);
       cv::transpose(v, vt);
-      cv::transpose(BridgeAlongRows(vt, st, max_gap_px, max_total), *bv);
+      cv::transpose(BridgeAlongRows(vt, st, ht, max_gap_px, max_total, run), *bv);
     };
     cv::Mat1b all_h, all_v;
     bridge(walls, run_long, &all_h, &all_v);

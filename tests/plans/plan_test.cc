@@ -496,6 +496,39 @@ TEST(PlanStages, DoorLeafOpenIntoTheCorridorDoesNotCutIt) {
   EXPECT_EQ(corridors, 1);
 }
 
+TEST(PlanStages, PartitionsInLineAcrossANarrowCorridorDoNotCutIt) {
+  // Rooms on both sides of a 1.4 m corridor (narrower than the longest door gap bridged, at
+  // 40 px/m), their partitions in line across it. A partition meeting the corridor wall ends
+  // at the wall's face, and so does the one opposite: a gap between two faces of walls that
+  // run across it is the corridor, not a door. The doors into the corridor, between a wall's
+  // free ends, are still closed.
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
+  cv::line(img, cv::Point(100, 344), cv::Point(200, 344), k, 5);
+  cv::line(img, cv::Point(240, 344), cv::Point(1100, 344), k, 5);  // a 1 m door at x 200-240
+  cv::line(img, cv::Point(100, 400), cv::Point(820, 400), k, 5);
+  cv::line(img, cv::Point(860, 400), cv::Point(1100, 400), k, 5);  // another at x 820-860
+  for (int x : {450, 750}) {
+    cv::line(img, cv::Point(x, 100), cv::Point(x, 344), k, 5);
+    cv::line(img, cv::Point(x, 400), cv::Point(x, 600), k, 5);
+  }
+  for (int x : {250, 570, 900})
+    for (int y : {240, 520}) cv::putText(img, "B12", cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  const cv::Mat3b photo = Photographed(cv::Mat3f(img), 1.0, 1.5, 13);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(photo, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  int corridors = 0;
+  for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
+  EXPECT_EQ(fp.spaces.size(), 7u) << "three rooms on either side and the corridor";
+  EXPECT_EQ(corridors, 1);
+  EXPECT_EQ(fp.doors.size(), 2u) << "the two doors into the corridor";
+  // Nothing bridged inside the corridor (the doors' bridges lie in its walls' lines).
+  EXPECT_EQ(cv::countNonZero(fp.bridges(cv::Rect(110, 352, 980, 42))), 0);
+}
+
 TEST(PlanStages, NarrowCorridorBetweenParallelWallsStaysOpen) {
   // Two walls 1.2 m apart (less than the longest door gap bridged) enclose a corridor: gap
   // bridging along the walls must not fill the space between them.
