@@ -245,6 +245,19 @@ cv::Mat3b Photographed(cv::Mat3f img, double blur_sigma, double noise_sigma, int
   return photo;
 }
 
+// The plan's stages 2-5 on a sheet image, at a known scale.
+plans::FloorPlanPx ExtractAt(const cv::Mat3b& img, double px_per_m, const ExtractOptions& opt = {}) {
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  return plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), px_per_m, opt, &r);
+}
+
+int Corridors(const plans::FloorPlanPx& fp) {
+  int n = 0;
+  for (const auto& sp : fp.spaces) n += sp.kind == SpaceKind::kCorridor;
+  return n;
+}
+
 TEST(PlanStages, FaintHairlinePartitionIsAWall) {
   // A hairline partition a camera leaves at 85 % of the paper's brightness still splits the
   // room; with the faint-line detector off (an impossible dip) the room is one.
@@ -288,13 +301,9 @@ TEST(PlanStages, BlockOfRoomsInsideARingCorridorKeepsItsWalls) {
   for (bool split : {true, false}) {
     ExtractOptions opt;
     opt.split_at_labels = split;
-    const plans::Enhanced en = plans::Enhance(img, opt);
-    Report r;
-    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 20.0, opt, &r);
-    int corridors = 0;
-    for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
+    const plans::FloorPlanPx fp = ExtractAt(img, 20.0, opt);
     EXPECT_EQ(fp.spaces.size(), 3u) << "split at labels " << split;
-    EXPECT_EQ(corridors, 1) << "split at labels " << split;
+    EXPECT_EQ(Corridors(fp), 1) << "split at labels " << split;
   }
 }
 
@@ -317,9 +326,7 @@ TEST(PlanStages, SpacesReachTheDrawnWallFaces) {
   auto worst_side = [&](double growth) {
     ExtractOptions opt;
     opt.face_growth_px = growth;
-    const plans::Enhanced en = plans::Enhance(photo, opt);
-    Report r;
-    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 25.0, opt, &r);
+    const plans::FloorPlanPx fp = ExtractAt(photo, 25.0, opt);
     EXPECT_EQ(fp.spaces.size(), 2u);
     std::vector<cv::Rect> got;
     for (const auto& sp : fp.spaces) got.push_back(cv::boundingRect(sp.rings[0]));
@@ -363,19 +370,15 @@ TEST(PlanStages, RoomsWhosePartitionsAreLostAreSplitBetweenTheirLabels) {
   cv::putText(img, "Lab", cv::Point((xs[1] + xs[2]) / 2 - 12, 195), cv::FONT_HERSHEY_SIMPLEX, 0.4, k, 1, cv::LINE_AA);
   const cv::Mat3b photo = Photographed(img, 1.0, 1.5, 7);
   auto rooms = [&](const ExtractOptions& o, std::vector<int>* upper_bounds) {
-    const plans::Enhanced en = plans::Enhance(photo, o);
-    Report r;
-    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, o), 12.0, o, &r);
-    int corridors = 0;
+    const plans::FloorPlanPx fp = ExtractAt(photo, 12.0, o);
     for (const auto& sp : fp.spaces) {
-      corridors += sp.kind == SpaceKind::kCorridor;
       const cv::Rect b = cv::boundingRect(sp.rings[0]);
       if (upper_bounds && sp.kind != SpaceKind::kCorridor && b.br().y < 245) {
         upper_bounds->push_back(b.x);
         upper_bounds->push_back(b.br().x);
       }
     }
-    return std::make_pair(int(fp.spaces.size()), corridors);
+    return std::make_pair(int(fp.spaces.size()), Corridors(fp));
   };
   ExtractOptions opt;
   std::vector<int> bounds;
@@ -410,12 +413,8 @@ TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
   const cv::Mat3b photo = Photographed(img, 0.8, 1.5, 5);
   ExtractOptions opt;
   auto spaces = [&](const ExtractOptions& o) {
-    const plans::Enhanced en = plans::Enhance(photo, o);
-    Report r;
-    const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, o), 12.0, o, &r);
-    int corridors = 0;
-    for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
-    return std::make_pair(int(fp.spaces.size()), corridors);
+    const plans::FloorPlanPx fp = ExtractAt(photo, 12.0, o);
+    return std::make_pair(int(fp.spaces.size()), Corridors(fp));
   };
   EXPECT_EQ(spaces(opt), std::make_pair(11, 1)) << "ten rooms and the corridor";
   opt.hairline_dip = opt.line_dip;  // the hairline test as weak as the enhancement's
@@ -486,14 +485,9 @@ TEST(PlanStages, DoorLeafOpenIntoTheCorridorDoesNotCutIt) {
   cv::line(img, cv::Point(150, 430), cv::Point(1050, 430), cv::Scalar(60, 160, 30), 4);  // route line
   for (int x : {330, 830}) cv::putText(img, "B12", cv::Point(x, 260), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
   for (int x : {230, 560, 880}) cv::putText(img, "B14", cv::Point(x, 540), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
-  ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(img, opt);
-  Report r;
-  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
-  int corridors = 0;
-  for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   EXPECT_EQ(fp.spaces.size(), 6u) << "two rooms above the corridor, three below, and the corridor";
-  EXPECT_EQ(corridors, 1);
+  EXPECT_EQ(Corridors(fp), 1);
 }
 
 TEST(PlanStages, PartitionsInLineAcrossANarrowCorridorDoNotCutIt) {
@@ -515,15 +509,9 @@ TEST(PlanStages, PartitionsInLineAcrossANarrowCorridorDoNotCutIt) {
   }
   for (int x : {250, 570, 900})
     for (int y : {240, 520}) cv::putText(img, "B12", cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
-  const cv::Mat3b photo = Photographed(cv::Mat3f(img), 1.0, 1.5, 13);
-  ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(photo, opt);
-  Report r;
-  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
-  int corridors = 0;
-  for (const auto& sp : fp.spaces) corridors += sp.kind == SpaceKind::kCorridor;
+  const plans::FloorPlanPx fp = ExtractAt(Photographed(cv::Mat3f(img), 1.0, 1.5, 13), 40.0);
   EXPECT_EQ(fp.spaces.size(), 7u) << "three rooms on either side and the corridor";
-  EXPECT_EQ(corridors, 1);
+  EXPECT_EQ(Corridors(fp), 1);
   EXPECT_EQ(fp.doors.size(), 2u) << "the two doors into the corridor";
   // Nothing bridged inside the corridor (the doors' bridges lie in its walls' lines).
   EXPECT_EQ(cv::countNonZero(fp.bridges(cv::Rect(110, 352, 980, 42))), 0);
