@@ -1083,7 +1083,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::dilate(dt > 0.35 * ext_px, exterior_band,
              cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * int(ext_px) + 5, 2 * int(ext_px) + 5)));
   // The walls' pixels within face_growth_px of a free region, each given to its nearest
-  // region (a wall between two spaces is shared halfway).
+  // region (a wall between two spaces is shared halfway). Never the walls' centre lines: a
+  // thin wall with one region on both sides (a partition's stub in a room merged with its
+  // neighbour) would vanish from the region's contour, and with it the boundary it marks
+  // (seed 30: boundary RMS 0.120 -> 0.177 m).
   cv::Mat1i grown = cv::Mat1i::zeros(sl.size());
   const double growth = opt.face_growth_px;
   if (growth > 0) {
@@ -1101,7 +1104,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
           if (!nonfree(y, x)) region_of[size_t(glab(y, x))] = sl(roi.y + y, roi.x + x);
       for (int y = 0; y < roi.height; ++y)
         for (int x = 0; x < roi.width; ++x)
-          if (nonfree(y, x) && gd(y, x) <= growth && fp.inside(roi.y + y, roi.x + x))
+          if (nonfree(y, x) && gd(y, x) <= growth && fp.inside(roi.y + y, roi.x + x) && !skel(roi.y + y, roi.x + x))
             grown(roi.y + y, roi.x + x) = region_of[size_t(glab(y, x))];
     }
   }

@@ -345,6 +345,24 @@ TEST(PlanStages, SpacesReachTheDrawnWallFaces) {
   EXPECT_GE(worst_side(0.0), 1.0);
 }
 
+TEST(PlanStages, AThinStubInARoomStaysInItsOutline) {
+  // A partition 2 px thick (a scan, no blur) that stops halfway across a room has the room on
+  // both sides. Grown back to the walls' faces from both sides, the room would swallow it, and
+  // the boundary it marks would leave the room's outline (seed 30: a door's 1 px bridge between
+  // a room and the corridor it had merged with); its centre line is kept out of the growth.
+  cv::Mat3b img(600, 900, cv::Vec3b(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 700, 400), k, 12);
+  cv::rectangle(img, cv::Rect(450, 106, 2, 194), k, cv::FILLED);
+  cv::putText(img, "R1", cv::Point(250, 400), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  const plans::FloorPlanPx fp = ExtractAt(img, 25.0);
+  ASSERT_EQ(fp.spaces.size(), 1u);
+  ASSERT_GT(cv::countNonZero(fp.walls(cv::Rect(445, 140, 10, 140))), 200) << "the stub is a wall";
+  int inside = 0;
+  for (int y = 140; y <= 280; y += 10) inside += cv::pointPolygonTest(fp.spaces[0].rings[0], cv::Point2f(450.0f, float(y)), false) > 0;
+  EXPECT_EQ(inside, 0) << "points of the stub's centre line inside the room's outline";
+}
+
 TEST(PlanStages, RoomsWhosePartitionsAreLostAreSplitBetweenTheirLabels) {
   // Two rows of four rooms along a 1.2 m corridor, drawn small (12 px/m) and blurred. Below
   // the corridor the partitions are drawn; above it they are so pale that nothing of them
