@@ -40,6 +40,11 @@ namespace {
 // The sign search and the you-are-here marker take red alike.
 constexpr int kRedHueEnd = 12, kRedHueStart = 160;
 
+// r grown by k px on every side, clipped to an image of the given size.
+cv::Rect Padded(const cv::Rect& r, int k, const cv::Size& bounds) {
+  return (r - cv::Point(k, k) + cv::Size(2 * k, 2 * k)) & cv::Rect(cv::Point(0, 0), bounds);
+}
+
 // Hairlines that blur leaves only 1-3 % below the paper (about 4 grey levels): averaged over
 // 31 px along an axis they still dip clearly, but so do the horizontal strokes of glyphs,
 // smeared into streaks as long as the window. A line is dark at nearly every pixel along
@@ -371,7 +376,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     for (size_t i = 0; i < cs.size(); ++i) {
       if (hier[i][3] != int(best) || cv::contourArea(cs[i]) < 0.03 * outer_area) continue;
       // (Padded: the erosion must take the contour's own pixels, next to the walls, off.)
-      const cv::Rect bb = (cv::boundingRect(cs[i]) - cv::Point(4, 4) + cv::Size(8, 8)) & cv::Rect(0, 0, e.dark.cols, e.dark.rows);
+      const cv::Rect bb = Padded(cv::boundingRect(cs[i]), 4, e.dark.size());
       cv::Mat1b m = cv::Mat1b::zeros(bb.size());
       cv::drawContours(m, cs, int(i), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -bb.tl());
       cv::erode(m, m, cv::Mat(), cv::Point(-1, -1), 3);
@@ -609,14 +614,14 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
   cv::Mat1b cuts_all = cv::Mat1b::zeros(free_all.size());
   *split = 0;
   // All on the building's box (a third of the sheet, often less).
-  const cv::Rect roi = (cv::boundingRect(free_all) - cv::Point(4, 4) + cv::Size(8, 8)) & cv::Rect(0, 0, free_all.cols, free_all.rows);
+  const cv::Rect roi = Padded(cv::boundingRect(free_all), 4, free_all.size());
   if (roi.area() <= 0) return cuts_all;
   const cv::Mat1b free0 = free_all(roi), dark = e.dark(roi), faint = e.faint(roi), colour = e.colour(roi);
   const cv::Mat1b g = e.gray(roi);
   cv::Mat1b cuts = cuts_all(roi);
   cv::Mat1b glyphs = dark & ~faint & free0;
   for (const auto& b : stair_boxes) {
-    const cv::Rect pad = (b - roi.tl() + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, glyphs.cols, glyphs.rows);
+    const cv::Rect pad = Padded(b - roi.tl(), 4, glyphs.size());
     if (pad.area() > 0) glyphs(pad).setTo(0);
   }
   // Glyph height: the median of the glyph-sized pieces; words join glyphs closer than half of it.
@@ -678,11 +683,11 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
   if (labels.size() < 2) return cuts_all;
 
   const int min_run = std::max(4, int(std::lround(0.8 * s)));
+  auto centre = [&](size_t k) { return cv::Point(labels[k].x + labels[k].width / 2, labels[k].y + labels[k].height / 2); };
   for (int pass = 0; pass < 3; ++pass) {
     cv::Mat1i cl;
     const int n = cv::connectedComponents(free0 & ~cuts, cl, 4, CV_32S);
     std::vector<std::vector<size_t>> in(static_cast<size_t>(n));
-    auto centre = [&](size_t k) { return cv::Point(labels[k].x + labels[k].width / 2, labels[k].y + labels[k].height / 2); };
     for (size_t k = 0; k < labels.size(); ++k) {
       const int id = cl(centre(k));
       if (id > 0) in[size_t(id)].push_back(k);
@@ -858,11 +863,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::Mat1b st;
     cv::transpose(signs, st);
     auto bridge = [&](const cv::Mat1b& w, int run, cv::Mat1b* bh, cv::Mat1b* bv) {
-      cv::Mat1b h, v, vt, bt;
+      cv::Mat1b h, v, vt, ht;
       cv::morphologyEx(w, h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
       cv::morphologyEx(w, v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
       // (The runs across the axis tell a wall's face from a wall's end; see BridgeAlongRows.)
-      cv::Mat1b ht;
       cv::transpose(h, ht);
       *bh = BridgeAlongRows(h, signs, v, max_gap_px, max_total, run);
       cv::transpose(v, vt);
@@ -882,7 +886,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   const cv::Mat1b closed_walls = walls | fp.bridges;
   {
     // Thinning is iterative and slow: only over the plan's box.
-    const cv::Rect roi = (pr.box + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect(0, 0, walls.cols, walls.rows);
+    const cv::Rect roi = Padded(pr.box, 4, walls.size());
     skel = cv::Mat1b::zeros(walls.size());
     cv::Mat1b part;
     cv::ximgproc::thinning(closed_walls(roi), part, cv::ximgproc::THINNING_ZHANGSUEN);
@@ -1090,7 +1094,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::Mat1i grown = cv::Mat1i::zeros(sl.size());
   const double growth = opt.face_growth_px;
   if (growth > 0) {
-    const cv::Rect roi = (cv::boundingRect(free_mask) - cv::Point(12, 12) + cv::Size(24, 24)) & cv::Rect(0, 0, sl.cols, sl.rows);
+    const cv::Rect roi = Padded(cv::boundingRect(free_mask), 12, sl.size());
     if (roi.area() > 0) {
       const cv::Mat1b nonfree = free_mask(roi) == 0;
       cv::Mat1f gd;
@@ -1117,7 +1121,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       continue;
     }
     const cv::Rect box(ss(i, cv::CC_STAT_LEFT), ss(i, cv::CC_STAT_TOP), ss(i, cv::CC_STAT_WIDTH), ss(i, cv::CC_STAT_HEIGHT));
-    const cv::Rect pad = (box + cv::Size(6, 6) - cv::Point(3, 3)) & cv::Rect(0, 0, sl.cols, sl.rows);
+    const cv::Rect pad = Padded(box, 3, sl.size());
     cv::Mat1b m = sl(pad) == i;
     cv::Mat1b ring;
     cv::dilate(m, ring, cv::Mat(), cv::Point(-1, -1), 2);
