@@ -516,6 +516,87 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const c
   return out;
 }
 
+// Room labels among the plan's ink. Blurred glyphs merge into bars a glyph high; where a room
+// is small for its label the bar meets the partitions either side, joins the wall network and
+// cuts the room across (or, bridged along its row, seals it in two). A label is told from a
+// wall by its body: the solid ink without the long lines that pass it (partitions, walls),
+// opened by a square the thinnest walls do not hold, leaves a short bar at most a label high
+// that fills most but not all of its box, does not lie on a wall's line, and whose brightness
+// the glyphs modulate along it. Returns the ink of such bars (all of it round each, the long
+// lines through it excepted), to be taken out of the walls; `labels` counts the bars.
+cv::Mat1b LabelInk(const cv::Mat1b& raw, const cv::Mat1b& solid, const cv::Mat1b& gray_all, const cv::Rect& box, double s,
+                   int max_gap_px, int* labels) {
+  *labels = 0;
+  const cv::Mat1b gray = gray_all(box);
+  cv::Mat1b out = cv::Mat1b::zeros(raw.size());
+  const cv::Mat1b ink = raw(box) & solid(box);
+  const cv::Mat1b all = raw(box);
+  // Walls that pass a label: vertical lines longer than any label bar is high (below), and
+  // solid horizontal ones longer than a label is long.
+  const int line_len = std::max(12, int(std::lround(2.0 * std::max(8.0, 1.2 * s))));
+  cv::Mat1b lines_h, lines_v;
+  cv::morphologyEx(all, lines_v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, line_len)));
+  cv::morphologyEx(ink, lines_h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(4 * line_len, 1)));
+  const cv::Mat1b keep = lines_v | lines_h;
+  cv::Mat1b thick;
+  // (Without the walls that pass: labels touching a partition from both sides are one bar
+  // across it.)
+  cv::morphologyEx(ink & ~keep, thick, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  cv::Mat1i l, st;
+  cv::Mat c;
+  const int n = cv::connectedComponentsWithStats(thick, l, st, c, 8, CV_32S);
+  cv::Mat1b o = out(box);
+  // A label 5 mm high on a plan drawn 1:300 is 1.5 m high in it, with the blur a little more.
+  const double max_h = std::max(8.0, 1.8 * s);
+  for (int i = 1; i < n; ++i) {
+    const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
+    if (h < 4 || h > max_h || w < 1.2 * h || w > 8 * h) continue;
+    const cv::Rect b(st(i, cv::CC_STAT_LEFT), st(i, cv::CC_STAT_TOP), w, h);
+    const double fill = double(cv::countNonZero(ink(b))) / b.area();
+    // Blurred glyphs fill their bar, but not all of it; a solid piece of wall does, a door's
+    // leaf and frame drawn round its opening (a U) half of theirs at most.
+    if (fill < 0.5 || fill > 0.92) continue;
+    // A door's leaf and swing drawn on a wall open into a bar too, and so does a piece of
+    // wall between a door and a sign; but such a piece lies on its wall's line: beyond a
+    // gap no wider than a door the wall runs on along the bar's rows, longer than the bar.
+    // Beyond a label's end lie a partition's few pixels, the next room and its label (a bar
+    // as high as this one, where a wall's line leaves paper above or below it).
+    const int thin = std::max(2, h - 2);
+    const int run_len = std::max(int(std::lround(1.5 * s)), int(std::lround(1.5 * w)));
+    bool on_wall = false;
+    for (int dir = -1; dir <= 1 && !on_wall; dir += 2) {
+      int run = 0;
+      for (int k = 0; k <= max_gap_px + run_len && !on_wall; ++k) {
+        const int x = dir < 0 ? b.x - 1 - k : b.br().x + k;
+        if (x < 0 || x >= ink.cols) break;
+        int across = 0;
+        for (int y = b.y; y < b.br().y; ++y) across += ink(y, x) != 0;
+        run = across >= 1 && across <= thin ? run + 1 : 0;
+        on_wall = run >= run_len;
+      }
+    }
+    if (on_wall) continue;
+    // Glyphs, their counters and the gaps between them modulate the brightness along the
+    // bar; a wall's ink is flat but for its ends. The horizontal variation per unit of ink
+    // darkness, over the bar and over its inside (the ends left out): walls 0.02-0.07 and
+    // under 0.03, blurred labels 0.09-0.5 or 0.06-0.11 (measured on generated plans).
+    auto texture = [&](int inset_x, int inset_y) {
+      double var = 0, ink_sum = 0;
+      for (int y = b.y + inset_y; y < b.br().y - inset_y; ++y)
+        for (int x = b.x + inset_x; x + 1 < b.br().x - inset_x; ++x) {
+          var += std::abs(int(gray(y, x + 1)) - int(gray(y, x)));
+          ink_sum += 255 - gray(y, x);
+        }
+      return var / std::max(1.0, ink_sum);
+    };
+    if (texture(0, 0) < 0.1 && texture(2, 1) < 0.06) continue;
+    const cv::Rect g = Padded(b, 2, ink.size());
+    o(g) |= all(g) & ~keep(g);
+    ++*labels;
+  }
+  return out;
+}
+
 // The walls among the plan's ink. The wall network is the largest ink structure; signs that
 // hang over a wall cut it, so connectivity is taken through them (their pixels are not
 // walls). Other pieces count when they are long, or when they are straight and continue a wall
@@ -818,12 +899,22 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     hair &= plan & ~pr.raw & ~e.colour;
   }
   cv::Mat1b raw = pr.raw | hair;
+  cv::Mat1b label_ink = cv::Mat1b::zeros(raw.size());
+  if (opt.labels_out_of_walls) {
+    int labels = 0;
+    label_ink = LabelInk(pr.raw, e.dark & ~e.faint, e.gray, pr.box, s, max_gap_px, &labels);
+    raw &= ~label_ink;
+    hair &= ~label_ink;
+    if (report && labels)
+      report->Add(Code::kPlanLabelsOutOfWalls, Severity::kInfo, "bridge", "",
+                  std::to_string(labels) + " label bars (blurred glyphs) taken out of the wall image");
+  }
   if (cv::countNonZero(hair)) {
     // As the enhancement does for its ink: 1-pixel breaks healed (a hairline meets its wall).
     cv::Mat1b healed;
     cv::morphologyEx(raw, healed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-    hair |= healed & ~pr.raw & ~e.colour;
-    raw = pr.raw | hair;
+    hair |= healed & ~pr.raw & ~e.colour & ~label_ink;
+    raw = (pr.raw & ~label_ink) | hair;
   }
   const cv::Mat1b faint = e.faint | hair;
   cv::Mat1f dt;
@@ -1193,6 +1284,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::imwrite(d + "/dark.png", e.dark);
     cv::imwrite(d + "/colour.png", e.colour);
     cv::imwrite(d + "/raw.png", raw);
+    if (!label_ink.empty()) cv::imwrite(d + "/labels.png", label_ink);
     cv::imwrite(d + "/region.png", pr.region);
     cv::imwrite(d + "/balanced.png", e.balanced);
     cv::Mat3b lab(sl.size(), cv::Vec3b(0, 0, 0));

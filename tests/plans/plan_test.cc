@@ -409,6 +409,38 @@ TEST(PlanStages, RoomsWhosePartitionsAreLostAreSplitBetweenTheirLabels) {
   EXPECT_EQ(rooms(opt, nullptr).first, 6) << "without the labels the upper rooms are one space";
 }
 
+TEST(PlanStages, LabelsThatTouchThePartitionsAreNoWalls) {
+  // A row of narrow rooms drawn small (12 px/m, 3.5 m a room) above a corridor, each with a
+  // bold number as wide as the room: blurred, the glyphs merge into a bar that meets the
+  // partitions either side. Taken as a wall it would cut each room across (and bridged along
+  // its row, seal it in two). Each door in the corridor wall has its leaf drawn open into
+  // the room and a piece of wall beside it: those stay walls.
+  cv::Mat3f img(420, 900, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 7 * 42, 128), k, 4);  // a 2 m corridor below y = 200
+  cv::line(img, cv::Point(100, 200), cv::Point(100 + 7 * 42, 200), k, 2);  // the corridor wall
+  for (int i = 1; i < 7; ++i) cv::line(img, cv::Point(100 + 42 * i, 102), cv::Point(100 + 42 * i, 199), k, 1);
+  cv::line(img, cv::Point(110, 214), cv::Point(380, 214), cv::Scalar(60, 160, 30), 3);  // the route line
+  for (int i = 0; i < 7; ++i) {
+    const int x0 = 100 + 42 * i;
+    cv::putText(img, "B" + std::to_string(20 + i), cv::Point(x0 + 3, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 3, cv::LINE_AA);
+    // A door 0.9 m wide, its leaf open into the room.
+    cv::line(img, cv::Point(x0 + 12, 200), cv::Point(x0 + 23, 200), cv::Scalar(245, 245, 245), 3);
+    cv::line(img, cv::Point(x0 + 23, 199), cv::Point(x0 + 23, 188), k, 1);
+  }
+  const cv::Mat3b photo = Photographed(img, 1.0, 1.5, 17);
+  auto rooms = [&](const ExtractOptions& o) {
+    const plans::FloorPlanPx fp = ExtractAt(photo, 12.0, o);
+    int above = 0;
+    for (const auto& sp : fp.spaces) above += sp.kind != SpaceKind::kCorridor && cv::boundingRect(sp.rings[0]).br().y < 205;
+    return std::make_pair(above, Corridors(fp));
+  };
+  ExtractOptions opt;
+  EXPECT_EQ(rooms(opt), std::make_pair(7, 1)) << "seven rooms and the corridor";
+  opt.labels_out_of_walls = false;
+  EXPECT_NE(rooms(opt).first, 7) << "the labels taken as walls cut the rooms";
+}
+
 TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
   // A plan drawn small (12 px/m) with camera noise. The partitions above a 1.2 m corridor are
   // 2 % below the paper (5 grey levels, under the enhancement's faint-line test), those below

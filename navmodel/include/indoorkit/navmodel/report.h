@@ -87,6 +87,7 @@ enum class Code : int {
   kPlanSheetFrame = 1416,
   kPlanPanelsCut = 1417,
   kPlanSplitAtLabels = 1418,
+  kPlanLabelsOutOfWalls = 1419,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,

@@ -44,6 +44,7 @@ struct ExtractOptions {
   double corridor_elongation = 4.5;    ///< area / width^2 above which a space is a corridor
   int min_label_px = 12;               ///< room labels lower than this (rectified px) are not read (~12 ms each)
   bool split_at_labels = true;         ///< a region holding several room labels is cut between them
+  bool labels_out_of_walls = true;     ///< room labels whose blurred glyphs touch the walls are no walls
   /// The ink mask reaches past the drawn walls' faces (the camera's blur, the top-hat's response
   /// to a blurred edge, the contour through the border pixels' centres): each space is grown by
   /// this much into the walls round it, up to halfway to the next space.
