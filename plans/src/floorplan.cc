@@ -559,9 +559,7 @@ cv::Mat1b LabelInk(const cv::Mat1b& raw, const cv::Mat1b& solid, const cv::Mat1b
     // A door's leaf and swing drawn on a wall open into a bar too, and so does a piece of
     // wall between a door and a sign; but such a piece lies on its wall's line: beyond a
     // gap no wider than a door the wall runs on along the bar's rows, longer than the bar.
-    // Beyond a label's end lie a partition's few pixels, the next room and its label (a bar
-    // as high as this one, where a wall's line leaves paper above or below it).
-    const int thin = std::max(2, h - 2);
+    // Beyond a label's end lie a partition's few pixels, the next room and its label.
     const int run_len = std::max(int(std::lround(1.5 * s)), int(std::lround(1.5 * w)));
     bool on_wall = false;
     for (int dir = -1; dir <= 1 && !on_wall; dir += 2) {
@@ -569,9 +567,9 @@ cv::Mat1b LabelInk(const cv::Mat1b& raw, const cv::Mat1b& solid, const cv::Mat1b
       for (int k = 0; k <= max_gap_px + run_len && !on_wall; ++k) {
         const int x = dir < 0 ? b.x - 1 - k : b.br().x + k;
         if (x < 0 || x >= ink.cols) break;
-        int across = 0;
-        for (int y = b.y; y < b.br().y; ++y) across += ink(y, x) != 0;
-        run = across >= 1 && across <= thin ? run + 1 : 0;
+        bool any = false;
+        for (int y = b.y; y < b.br().y && !any; ++y) any = ink(y, x) != 0;
+        run = any ? run + 1 : 0;
         on_wall = run >= run_len;
       }
     }

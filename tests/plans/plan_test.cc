@@ -441,6 +441,34 @@ TEST(PlanStages, LabelsThatTouchThePartitionsAreNoWalls) {
   EXPECT_NE(rooms(opt).first, 7) << "the labels taken as walls cut the rooms";
 }
 
+TEST(PlanStages, AHatchedWallBetweenDoorsIsNoLabel) {
+  // The corridor wall drawn thick (0.5 m) in outline with a hatch, broken by a door into each
+  // room: its pieces between the doors are short bars a few times as long as they are thick,
+  // and the hatch modulates them as glyphs do. They lie on the wall's line, and no wall
+  // crosses beside them: walls, not labels.
+  cv::Mat3f img(420, 900, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 7 * 42, 128), k, 4);
+  cv::line(img, cv::Point(110, 218), cv::Point(380, 218), cv::Scalar(60, 160, 30), 3);  // the route line
+  for (int i = 0; i < 7; ++i) {
+    const int x0 = 100 + 42 * i;
+    if (i > 0) cv::line(img, cv::Point(x0, 102), cv::Point(x0, 196), k, 1);
+    // The wall piece from this room's door to the next: outline, pale fill, hatch.
+    const cv::Rect piece(x0 + 24, 196, 42 - 12 + (i == 6 ? -12 : 0), 6);
+    cv::rectangle(img, piece, cv::Scalar(200, 200, 200), -1);
+    for (int x = piece.x; x < piece.br().x; x += 3) cv::line(img, cv::Point(x, piece.br().y - 1), cv::Point(x + 5, piece.y), k, 1);
+    cv::rectangle(img, piece, k, 1);
+    if (i == 0) cv::rectangle(img, cv::Rect(102, 196, 10, 6), k, -1);
+    cv::putText(img, "B" + std::to_string(20 + i), cv::Point(x0 + 10, 150), cv::FONT_HERSHEY_SIMPLEX, 0.35, k, 1, cv::LINE_AA);
+  }
+  const cv::Mat3b photo = Photographed(img, 1.0, 1.5, 19);
+  const plans::FloorPlanPx fp = ExtractAt(photo, 12.0);
+  int rooms = 0;
+  for (const auto& sp : fp.spaces) rooms += sp.kind != SpaceKind::kCorridor && cv::boundingRect(sp.rings[0]).br().y < 205;
+  EXPECT_EQ(rooms, 7);
+  EXPECT_EQ(Corridors(fp), 1);
+}
+
 TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
   // A plan drawn small (12 px/m) with camera noise. The partitions above a 1.2 m corridor are
   // 2 % below the paper (5 grey levels, under the enhancement's faint-line test), those below
