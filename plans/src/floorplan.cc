@@ -531,8 +531,8 @@ cv::Mat1b LabelInk(const cv::Mat1b& raw, const cv::Mat1b& solid, const cv::Mat1b
   cv::Mat1b out = cv::Mat1b::zeros(raw.size());
   const cv::Mat1b ink = raw(box) & solid(box);
   const cv::Mat1b all = raw(box);
-  // Walls that pass a label: vertical lines longer than any label bar is high (below), and
-  // solid horizontal ones longer than a label is long.
+  // Walls that pass a label: vertical lines of 2.4 m and more (longer than the tallest label
+  // bar, below), and solid horizontal ones four times that (longer than a label).
   const int line_len = std::max(12, int(std::lround(2.0 * std::max(8.0, 1.2 * s))));
   cv::Mat1b lines_h, lines_v;
   cv::morphologyEx(all, lines_v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, line_len)));
@@ -576,8 +576,8 @@ cv::Mat1b LabelInk(const cv::Mat1b& raw, const cv::Mat1b& solid, const cv::Mat1b
     if (on_wall) continue;
     // Glyphs, their counters and the gaps between them modulate the brightness along the
     // bar; a wall's ink is flat but for its ends. The horizontal variation per unit of ink
-    // darkness, over the bar and over its inside (the ends left out): walls 0.02-0.07 and
-    // under 0.03, blurred labels 0.09-0.5 or 0.06-0.11 (measured on generated plans).
+    // darkness (measured on generated plans): over the whole bar walls 0.02-0.07, blurred
+    // labels 0.09-0.5; over its inside, the ends left out, walls under 0.03, labels 0.06-0.11.
     auto texture = [&](int inset_x, int inset_y) {
       double var = 0, ink_sum = 0;
       for (int y = b.y + inset_y; y < b.br().y - inset_y; ++y)
@@ -1282,7 +1282,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::imwrite(d + "/dark.png", e.dark);
     cv::imwrite(d + "/colour.png", e.colour);
     cv::imwrite(d + "/raw.png", raw);
-    if (!label_ink.empty()) cv::imwrite(d + "/labels.png", label_ink);
+    cv::imwrite(d + "/labels.png", label_ink);
     cv::imwrite(d + "/region.png", pr.region);
     cv::imwrite(d + "/balanced.png", e.balanced);
     cv::Mat3b lab(sl.size(), cv::Vec3b(0, 0, 0));
