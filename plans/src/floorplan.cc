@@ -523,14 +523,14 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const c
 // opened by a square the thinnest walls do not hold, leaves a short bar at most a label high
 // that fills most but not all of its box, does not lie on a wall's line, and whose brightness
 // the glyphs modulate along it. Returns the ink of such bars (all of it round each, the long
-// lines through it excepted), to be taken out of the walls; `labels` counts the bars.
-cv::Mat1b LabelInk(const cv::Mat1b& raw, const cv::Mat1b& solid, const cv::Mat1b& gray_all, const cv::Rect& box, double s,
-                   int max_gap_px, int* labels) {
+// lines through it excepted), to be taken out of the walls; `labels` counts the bars. All on
+// the plan's box.
+cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box, double s, int max_gap_px, int* labels) {
   *labels = 0;
-  const cv::Mat1b gray = gray_all(box);
+  const cv::Mat1b gray = e.gray(box);
   cv::Mat1b out = cv::Mat1b::zeros(raw.size());
-  const cv::Mat1b ink = raw(box) & solid(box);
   const cv::Mat1b all = raw(box);
+  const cv::Mat1b ink = all & e.dark(box) & ~e.faint(box);  // solid ink
   // Walls that pass a label: vertical lines of 2.4 m and more (longer than the tallest label
   // bar, below), and solid horizontal ones four times that (longer than a label).
   const int line_len = std::max(12, int(std::lround(2.0 * std::max(8.0, 1.2 * s))));
@@ -896,23 +896,24 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     if (!pr.outline.empty()) cv::drawContours(plan, std::vector<std::vector<cv::Point>>{pr.outline}, 0, 255, cv::FILLED);
     hair &= plan & ~pr.raw & ~e.colour;
   }
-  cv::Mat1b raw = pr.raw | hair;
-  cv::Mat1b label_ink = cv::Mat1b::zeros(raw.size());
+  // The plan's ink without its label bars (see LabelInk), and the hairlines added to it.
+  cv::Mat1b label_ink = cv::Mat1b::zeros(pr.raw.size());
   if (opt.labels_out_of_walls) {
     int labels = 0;
-    label_ink = LabelInk(pr.raw, e.dark & ~e.faint, e.gray, pr.box, s, max_gap_px, &labels);
-    raw &= ~label_ink;
-    hair &= ~label_ink;
+    label_ink = LabelInk(e, pr.raw, pr.box, s, max_gap_px, &labels);
     if (report && labels)
       report->Add(Code::kPlanLabelsOutOfWalls, Severity::kInfo, "bridge", "",
                   std::to_string(labels) + " label bars (blurred glyphs) taken out of the wall image");
   }
+  const cv::Mat1b plan_ink = pr.raw & ~label_ink;
+  hair &= ~label_ink;
+  cv::Mat1b raw = plan_ink | hair;
   if (cv::countNonZero(hair)) {
     // As the enhancement does for its ink: 1-pixel breaks healed (a hairline meets its wall).
     cv::Mat1b healed;
     cv::morphologyEx(raw, healed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
-    hair |= healed & ~pr.raw & ~e.colour & ~label_ink;
-    raw = (pr.raw & ~label_ink) | hair;
+    hair |= healed & ~plan_ink & ~label_ink & ~e.colour;
+    raw = plan_ink | hair;
   }
   const cv::Mat1b faint = e.faint | hair;
   cv::Mat1f dt;

@@ -258,6 +258,13 @@ int Corridors(const plans::FloorPlanPx& fp) {
   return n;
 }
 
+// The spaces other than corridors that lie wholly above the row y (the rooms of a row).
+int RoomsAbove(const plans::FloorPlanPx& fp, int y) {
+  int n = 0;
+  for (const auto& sp : fp.spaces) n += sp.kind != SpaceKind::kCorridor && cv::boundingRect(sp.rings[0]).br().y < y;
+  return n;
+}
+
 TEST(PlanStages, FaintHairlinePartitionIsAWall) {
   // A hairline partition a camera leaves at 85 % of the paper's brightness still splits the
   // room; with the faint-line detector off (an impossible dip) the room is one.
@@ -431,9 +438,7 @@ TEST(PlanStages, LabelsThatTouchThePartitionsAreNoWalls) {
   const cv::Mat3b photo = Photographed(img, 1.0, 1.5, 17);
   auto rooms = [&](const ExtractOptions& o) {
     const plans::FloorPlanPx fp = ExtractAt(photo, 12.0, o);
-    int above = 0;
-    for (const auto& sp : fp.spaces) above += sp.kind != SpaceKind::kCorridor && cv::boundingRect(sp.rings[0]).br().y < 205;
-    return std::make_pair(above, Corridors(fp));
+    return std::make_pair(RoomsAbove(fp, 205), Corridors(fp));
   };
   ExtractOptions opt;
   EXPECT_EQ(rooms(opt), std::make_pair(7, 1)) << "seven rooms and the corridor";
@@ -444,8 +449,9 @@ TEST(PlanStages, LabelsThatTouchThePartitionsAreNoWalls) {
 TEST(PlanStages, AHatchedWallBetweenDoorsIsNoLabel) {
   // The corridor wall drawn thick (0.5 m) in outline with a hatch, broken by a door into each
   // room: its pieces between the doors are short bars a few times as long as they are thick,
-  // and the hatch modulates them as glyphs do. They lie on the wall's line, and no wall
-  // crosses beside them: walls, not labels.
+  // and the hatch modulates them as glyphs do. Their solid ink is outline and hatch strokes,
+  // which the label test's opening does not hold (and they lie on the wall's line): walls,
+  // not labels.
   cv::Mat3f img(420, 900, cv::Vec3f(245, 245, 245));
   const cv::Scalar k(0, 0, 0);
   cv::rectangle(img, cv::Rect(100, 100, 7 * 42, 128), k, 4);
@@ -463,9 +469,7 @@ TEST(PlanStages, AHatchedWallBetweenDoorsIsNoLabel) {
   }
   const cv::Mat3b photo = Photographed(img, 1.0, 1.5, 19);
   const plans::FloorPlanPx fp = ExtractAt(photo, 12.0);
-  int rooms = 0;
-  for (const auto& sp : fp.spaces) rooms += sp.kind != SpaceKind::kCorridor && cv::boundingRect(sp.rings[0]).br().y < 205;
-  EXPECT_EQ(rooms, 7);
+  EXPECT_EQ(RoomsAbove(fp, 205), 7);
   EXPECT_EQ(Corridors(fp), 1);
 }
 
