@@ -870,6 +870,275 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
 
 }  // namespace
 
+namespace {
+
+// The wall ink of a box that belongs to lines running on beyond it by `ext` px along a row
+// or a column: the walls round a stair's flights, not its treads (a tread ends at the
+// flight's side; a wall the flights abut runs on for metres).
+cv::Mat1b WallsRunningOn(const cv::Mat1b& walls, const cv::Rect& box, int ext) {
+  cv::Mat1b keep = cv::Mat1b::zeros(box.size());
+  for (int axis = 0; axis < 2; ++axis) {
+    const int lines = axis == 0 ? box.height : box.width;       // rows, then columns
+    const int a0 = axis == 0 ? box.x : box.y, a1 = a0 + (axis == 0 ? box.width : box.height);
+    const int amax = axis == 0 ? walls.cols : walls.rows;
+    for (int l = 0; l < lines; ++l) {
+      auto ink = [&](int a) { return axis == 0 ? walls(box.y + l, a) != 0 : walls(a, box.x + l) != 0; };
+      for (int a = a0; a < a1;) {
+        if (!ink(a)) {
+          ++a;
+          continue;
+        }
+        int b0 = a, b1 = a;
+        while (b0 > 0 && ink(b0 - 1)) --b0;
+        while (b1 + 1 < amax && ink(b1 + 1)) ++b1;
+        if (a0 - b0 >= ext || b1 - (a1 - 1) >= ext)
+          for (int t = std::max(b0, a0); t <= std::min(b1, a1 - 1); ++t)
+            (axis == 0 ? keep(l, t - a0) : keep(t - a0, l)) = 255;
+        a = b1 + 1;
+      }
+    }
+  }
+  return keep;
+}
+
+// The ink of `mask` in straight runs of at least `len` px along a row or a column.
+cv::Mat1b LongRuns(const cv::Mat1b& mask, int len) {
+  cv::Mat1b out = cv::Mat1b::zeros(mask.size());
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols;) {
+      if (!mask(y, x)) {
+        ++x;
+        continue;
+      }
+      int e = x;
+      while (e < mask.cols && mask(y, e)) ++e;
+      if (e - x >= len) out.row(y).colRange(x, e).setTo(255);
+      x = e;
+    }
+  for (int x = 0; x < mask.cols; ++x)
+    for (int y = 0; y < mask.rows;) {
+      if (!mask(y, x)) {
+        ++y;
+        continue;
+      }
+      int e = y;
+      while (e < mask.rows && mask(e, x)) ++e;
+      if (e - y >= len) out.col(x).rowRange(y, e).setTo(255);
+      y = e;
+    }
+  return out;
+}
+
+constexpr uchar kColourHidden = 255;  // in TreadsAlong's mask: a sign or a label over the line (else a wall)
+
+struct Treads {
+  int lines = 0;          // tread lines of the longest regular run
+  double spacing_px = 0;  // their period
+  int across0 = 0, across1 = 0;  // where the comb is across the lines (the flights' width)
+  int first = 0, last = 0;        // the run's first and last line along the profile
+};
+
+// The treads of a flight block seen across the columns (axis 0: the treads are columns, the
+// run along x) or the rows (axis 1) of `dark` (a look along the run: the block's darkness, 0
+// paper .. 1 ink, the block itself at [core0, core1); `hidden` marks walls running on and,
+// kColourHidden, signs and labels, both left out). The profile across the lines (each
+// column's mean darkness) is detrended over one and a half of the longest tread; its period is
+// the strongest of its power spectrum within [min_px, max_px] on the block, and the comb's
+// width across is where the block's rows carry it. Then the lines are looked for where the
+// period and phase put them, along the whole look: a tread is dark against the paper half a
+// period either side along most of the width (the glyphs of a label set evenly make a
+// period, but no lines across the box). The count is the longest run of such lines, joined
+// across lines missed under a sign, a label or an arrow's head.
+Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int core0, int core1, double min_px,
+                   double max_px) {
+  Treads out;
+  const int n = axis == 0 ? dark.cols : dark.rows, across = axis == 0 ? dark.rows : dark.cols;
+  core0 = std::max(0, core0), core1 = std::min(n, core1);
+  if (core1 - core0 < 5 * min_px || across < 3) return out;
+  auto at = [&](int j, int k) { return axis == 0 ? dark(j, k) : dark(k, j); };
+  auto off = [&](int j, int k) { return (axis == 0 ? hidden(j, k) : hidden(k, j)) != 0; };
+  const size_t nn = size_t(n);
+  std::vector<double> p(nn), q(nn), cum(nn + 1, 0.0);
+  for (int k = 0; k < n; ++k) {
+    double sum = 0;
+    int seen = 0;
+    for (int j = 0; j < across; ++j)
+      if (!off(j, k)) sum += at(j, k), ++seen;
+    p[size_t(k)] = seen > 0 ? sum / seen : 0.0;
+  }
+  for (int k = 0; k < n; ++k) {
+    if (p[size_t(k)] == 0.0 && k > 0) p[size_t(k)] = p[size_t(k - 1)];  // wholly hidden: carried on
+    cum[size_t(k) + 1] = cum[size_t(k)] + p[size_t(k)];
+  }
+  const int hw = std::max(2, int(std::lround(0.75 * max_px)));
+  for (int k = 0; k < n; ++k) {
+    const int a = std::max(0, k - hw), b = std::min(n, k + hw + 1);
+    q[size_t(k)] = p[size_t(k)] - (cum[size_t(b)] - cum[size_t(a)]) / (b - a);
+  }
+  // The period, on the block itself, with the profile clipped at 2.5 robust sigmas (the
+  // steps of the walls at the block's ends would outweigh the comb).
+  std::vector<double> qc(q.begin() + core0, q.begin() + core1), mag;
+  for (double v : qc) mag.push_back(std::abs(v));
+  std::nth_element(mag.begin(), mag.begin() + long(mag.size() / 2), mag.end());
+  const double clip = 2.5 * 1.4826 * mag[mag.size() / 2];
+  if (clip <= 1e-9) return out;
+  // The power spectrum of the clipped profile under a Hann window, at periods 0.05 px apart:
+  // the strongest period's share of the whole (about 1 for a pure comb; a comb of thin lines
+  // keeps its fundamental strongest).
+  const int m = int(qc.size());
+  double r0 = 0;
+  for (int k = 0; k < m; ++k) {
+    const double w = 0.5 - 0.5 * std::cos(2 * M_PI * (k + 0.5) / m);
+    qc[size_t(k)] = std::clamp(qc[size_t(k)], -clip, clip) * w;
+    r0 += qc[size_t(k)] * qc[size_t(k)];
+  }
+  if (r0 <= 1e-12 || max_px <= min_px || m < 4 * min_px) return out;
+  double period = 0, best = 0.1, zre = 0, zim = 0;
+  for (double t = std::max(2.0, min_px); t <= max_px; t += 0.05) {
+    double re = 0, im = 0;
+    for (int k = 0; k < m; ++k) re += qc[size_t(k)] * std::cos(2 * M_PI * k / t), im += qc[size_t(k)] * std::sin(2 * M_PI * k / t);
+    const double power = 3 * (re * re + im * im) / (m * r0);  // a pure sinusoid: 1
+    if (power > best) best = power, period = t, zre = re, zim = im;
+  }
+  if (period <= 0) return out;
+  // Across the lines, where the comb is: each line's (row's) own signal in phase with the
+  // profile's, the longest stretch above a third of the best (gaps up to a quarter of the
+  // stretch: the well between two flights, a walking line).
+  {
+    const double zn = std::hypot(zre, zim);
+    std::vector<double> c(size_t(across), 0.0);
+    for (int j = 0; j < across; ++j) {
+      double mean = 0;
+      int seen = 0;
+      for (int k = core0; k < core1; ++k)
+        if (!off(j, k)) mean += at(j, k), ++seen;
+      if (seen < 0.5 * m) continue;
+      mean /= seen;
+      double re = 0, im = 0;
+      for (int k = core0; k < core1; ++k) {
+        if (off(j, k)) continue;
+        const int i = k - core0;
+        const double v = (at(j, k) - mean) * (0.5 - 0.5 * std::cos(2 * M_PI * (i + 0.5) / m));
+        re += v * std::cos(2 * M_PI * i / period), im += v * std::sin(2 * M_PI * i / period);
+      }
+      c[size_t(j)] = (re * zre + im * zim) / zn;
+    }
+    const double cmax = *std::max_element(c.begin(), c.end());
+    int b0 = 0, b1 = 0;
+    for (int j = 0; j < across;) {
+      if (c[size_t(j)] < cmax / 3) {
+        ++j;
+        continue;
+      }
+      int e = j, last = j;
+      while (e + 1 < across) {
+        int g = e + 1;
+        while (g < across && c[size_t(g)] < cmax / 3) ++g;
+        if (g >= across || g - e - 1 > std::max(2, (last - j + 1) / 4)) break;
+        e = last = g;
+      }
+      if (last - j > b1 - b0) b0 = j, b1 = last + 1;
+      j = last + 1;
+    }
+    out.across0 = b0, out.across1 = b1;
+  }
+  out.spacing_px = period;
+  if (best < 0.28) return out;  // a comb, not noise
+  // The comb's lines where the period and phase put them (each looked for within a quarter
+  // period), from one end of the profile to the other.
+  const double phase = std::atan2(zim, zre) / (2 * M_PI) * period;  // a line, from core0
+  double k0 = core0 + phase;
+  while (k0 - period >= 0) k0 -= period;
+  auto is_line = [&](int k) {
+    const int h = std::max(1, int(std::lround(0.5 * period)));
+    const int m0 = std::max(0, k - h), m1 = std::min(n - 1, k + h);
+    int on = 0, seen = 0;
+    for (int j = 0; j < across; ++j) {
+      if (off(j, k)) continue;
+      ++seen;
+      float v = at(j, k);
+      if (k > 0) v = std::max(v, at(j, k - 1));
+      if (k + 1 < n) v = std::max(v, at(j, k + 1));
+      on += v - 0.5f * (at(j, m0) + at(j, m1)) > 0.04f;
+    }
+    return on >= 0.6 * seen && on >= 0.4 * across;
+  };
+  auto hidden_at = [&](int k) {
+    int covered = 0;
+    for (int j = 0; j < across; ++j) covered += (axis == 0 ? hidden(j, k) : hidden(k, j)) == kColourHidden;
+    return covered >= 0.3 * across;
+  };
+  std::vector<int> pos;
+  std::vector<char> seen_line;  // 1 a line, 2 hidden, 0 none
+  for (double kk = k0; kk < n; kk += period) {
+    const int c = int(std::lround(kk)), w = std::max(1, int(0.25 * period));
+    int k = std::clamp(c, 0, n - 1);
+    for (int t = std::max(0, c - w); t <= std::min(n - 1, c + w); ++t)
+      if (q[size_t(t)] > q[size_t(k)]) k = t;
+    // (Two positions on one thick line's edges are one line.)
+    const bool again = !pos.empty() && k - pos.back() < 0.6 * period && seen_line.back() == 1;
+    pos.push_back(k);
+    seen_line.push_back(again ? 0 : is_line(k) ? 1 : hidden_at(k) ? 2 : 0);
+  }
+  // Treads are drawn alike: a line far darker against its neighbourhood (half a period
+  // either side) than the median line is a wall (the landing's, the room's) at the period by
+  // chance.
+  {
+    const int h = std::max(1, int(std::lround(0.5 * period)));
+    auto contrast = [&](int k) { return p[size_t(k)] - 0.5 * (p[size_t(std::max(0, k - h))] + p[size_t(std::min(n - 1, k + h))]); };
+    std::vector<double> amp;
+    for (size_t i = 0; i < pos.size(); ++i)
+      if (seen_line[i] == 1) amp.push_back(contrast(pos[i]));
+    if (amp.empty()) return out;
+    std::nth_element(amp.begin(), amp.begin() + long(amp.size() / 2), amp.end());
+    const double med = amp[amp.size() / 2];
+    for (size_t i = 0; i < pos.size(); ++i)
+      if (seen_line[i] == 1 && contrast(pos[i]) > 2.5 * med) seen_line[i] = 0;
+  }
+
+  // Runs of lines, joined across one or two positions without a line seen (a tread under a
+  // sign, a label, an arrow's head) where the runs either side hold two lines at least, and
+  // two for each position missed that no sign or label hides (a landing's outline beyond a
+  // gap is no flight).
+  struct Seg { size_t a, b; };
+  std::vector<Seg> segs;
+  for (size_t i = 0; i < pos.size();) {
+    if (seen_line[i] != 1) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j + 1 < pos.size() && seen_line[j + 1] == 1) ++j;
+    segs.push_back({i, j});
+    i = j + 1;
+  }
+  // A short run joined is regular too: its lines a period apart (to a fifth, or a pixel).
+  auto regular = [&](const Seg& x) {
+    if (x.b - x.a >= 3) return true;
+    for (size_t i = x.a; i < x.b; ++i)
+      if (std::abs(pos[i + 1] - pos[i] - period) > std::max(0.2 * period, 1.0)) return false;
+    return true;
+  };
+  auto joins = [&](const Seg& x, const Seg& y) {
+    if (y.a - x.b > 3) return false;
+    int missed = 0;
+    for (size_t i = x.b + 1; i < y.a; ++i) missed += seen_line[i] == 0;
+    const int need = std::max(2, 2 * missed);
+    return int(x.b - x.a) + 1 >= need && int(y.b - y.a) + 1 >= need && regular(x) && regular(y);
+  };
+  int best_run = 0;
+  for (size_t s0 = 0; s0 < segs.size(); ++s0) {
+    size_t e = s0;
+    while (e + 1 < segs.size() && joins(segs[e], segs[e + 1])) ++e;
+    const int run = int(segs[e].b - segs[s0].a) + 1;
+    if (run > best_run) best_run = run, out.first = pos[segs[s0].a], out.last = pos[segs[e].b];
+  }
+  out.lines = best_run;
+  return out;
+}
+
+}  // namespace
+
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
                              Report* report) {
   opt.Check();
@@ -1077,82 +1346,131 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
                 std::to_string(bridged) + " wall gaps bridged (max " + std::to_string(max_gap) + " px)");
   fp.walls = walls;
 
-  // Stairs: the axis closing fills flights of parallel tread lines into blocks. Count the
-  // treads of each block (peaks of the ink profile along the run), then give the block back to
-  // the free space so that the staircase is one space.
+  // Stairs: flights of parallel tread lines. Drawn at 0.26-0.31 m and blurred by the photo,
+  // the treads merge into a solid block in the ink at the usual scales (10-30 px/m), so the
+  // ink only proposes the blocks (the treads' gaps closed, then opened by a square wider than
+  // any wall) and the treads are counted on the grey darkness (TreadsAlong). The walls
+  // round the flights (lines running on beyond the block) stay; the rest of the block goes
+  // back to the free space, so that the staircase is one space.
   cv::Mat1b stair_free = cv::Mat1b::zeros(walls.size());
   {
     // Treads are drawn as lines, not hairlines: a hairline the enhancement could not see
     // (partitions drawn pale) is no tread evidence, and false flights re-scale the plan.
     const cv::Mat1b tread_ink = walls & ~hair;
-    // Candidate flights: ink closed across gaps a little wider than a tread.
+    const cv::Rect roi = Padded(pr.box, 2, walls.size());
     const int kt = std::max(3, int(std::lround(0.45 * s)));
     cv::Mat1b flights_h, flights_v;
-    cv::morphologyEx(tread_ink, flights_h, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kt, 1)));
-    cv::morphologyEx(tread_ink, flights_v, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, kt)));
-    const cv::Mat1b flights = (flights_h | flights_v) & ~tread_ink;
-    cv::Mat1i bl, bs;
-    cv::Mat bc;
-    const int bn = cv::connectedComponentsWithStats(flights, bl, bs, bc, 8, CV_32S);
-    cv::Mat1b thick_walls;
-    cv::morphologyEx(walls, thick_walls, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
-    for (int i = 1; i < bn; ++i) {
-      const cv::Rect box(bs(i, cv::CC_STAT_LEFT), bs(i, cv::CC_STAT_TOP), bs(i, cv::CC_STAT_WIDTH), bs(i, cv::CC_STAT_HEIGHT));
-      if (bs(i, cv::CC_STAT_AREA) < 1.0 * s * s || std::min(box.width, box.height) < 0.6 * s) continue;
-      // Profiles of thin ink across both axes; treads give a regular comb on one of them.
-      const cv::Mat1b ink = tread_ink(box) & ~thick_walls(box);
-      int best_lines = 0;
-      double best_spacing = 0;
-      bool run_x = true;
-      for (int axis = 0; axis < 2; ++axis) {
-        cv::Mat1f prof;
-        cv::reduce(ink, prof, axis == 0 ? 0 : 1, cv::REDUCE_SUM, CV_32F);
-        prof = prof.reshape(1, 1);
-        double maxv;
-        cv::minMaxLoc(prof, nullptr, &maxv);
-        if (maxv <= 0) continue;
-        int lines = 0;
-        bool up = false;
-        std::vector<int> at;
-        for (int k = 0; k < prof.cols; ++k) {
-          const bool on = prof(0, k) > 0.45 * maxv;
-          if (on && !up) {
-            ++lines;
-            at.push_back(k);
-          }
-          up = on;
-        }
-        if (lines < 6) continue;
-        std::vector<int> gaps;
-        for (size_t k = 1; k < at.size(); ++k) gaps.push_back(at[k] - at[k - 1]);
-        std::sort(gaps.begin(), gaps.end());
-        const double spacing_m = gaps[gaps.size() / 2] / s;
-        if (spacing_m < 0.18 || spacing_m > 0.40) continue;  // not treads
-        // Treads are regular: the middle half of the spacings within 30 % of the median.
-        const double q1 = gaps[gaps.size() / 4], q3 = gaps[3 * gaps.size() / 4];
-        if (q3 - q1 > 0.3 * gaps[gaps.size() / 2]) continue;
-        if (lines > best_lines) {
-          best_lines = lines;
-          best_spacing = spacing_m;
-          run_x = axis == 0;
-        }
+    cv::morphologyEx(tread_ink(roi), flights_h, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kt, 1)));
+    cv::morphologyEx(tread_ink(roi), flights_v, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, kt)));
+    cv::Mat1b blocks;
+    const int ko = std::max(3, int(std::lround(0.6 * s)));
+    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(ko, ko));
+    cv::morphologyEx(flights_h | flights_v, blocks, cv::MORPH_OPEN, kernel);
+    std::vector<cv::Rect> boxes;
+    auto blocks_of = [&](const cv::Mat1b& m, std::vector<std::pair<cv::Rect, cv::Mat1b>>* out) {
+      cv::Mat1i bl, bs;
+      cv::Mat bc;
+      const int bn = cv::connectedComponentsWithStats(m, bl, bs, bc, 8, CV_32S);
+      for (int i = 1; i < bn; ++i) {
+        const cv::Rect b(bs(i, cv::CC_STAT_LEFT), bs(i, cv::CC_STAT_TOP), bs(i, cv::CC_STAT_WIDTH), bs(i, cv::CC_STAT_HEIGHT));
+        if (std::min(b.width, b.height) >= 0.8 * s) out->push_back({b, bl(b) == i});
       }
-      if (best_lines < 4) continue;
+    };
+    std::vector<std::pair<cv::Rect, cv::Mat1b>> found;
+    blocks_of(blocks, &found);
+    for (const auto& [b, m] : found) {
+      if (std::max(b.width, b.height) <= 12 * s) {
+        boxes.push_back(b + roi.tl());
+        continue;
+      }
+      // Flights that abut a wall thick enough to stay in the blocks are one block with the
+      // wall network: its walls running on for 5 m taken out, they are blocks of their own.
+      cv::Mat1b part = m & ~LongRuns(walls(b + roi.tl()), int(std::lround(5.0 * s)));
+      cv::morphologyEx(part, part, cv::MORPH_OPEN, kernel);
+      std::vector<std::pair<cv::Rect, cv::Mat1b>> parts;
+      blocks_of(part, &parts);
+      for (const auto& pb : parts)
+        if (std::max(pb.first.width, pb.first.height) <= 12 * s) boxes.push_back(pb.first + b.tl() + roi.tl());
+    }
+    const int ext = std::max(3, int(std::lround(0.6 * s)));
+    for (const cv::Rect& box : boxes) {
+      // Looked at along the run two metres beyond the block either way, and a metre further
+      // (up to 4 m) while the treads run on to the end: the ink of a flight crossed by a
+      // sign or a label is not all in its block (nor in one block).
+      auto look_along = [&](int axis, int lo, int hi, cv::Rect* rect) {
+        cv::Rect r = axis == 0 ? cv::Rect(box.x - lo, box.y, box.width + lo + hi, box.height)
+                               : cv::Rect(box.x, box.y - lo, box.width, box.height + lo + hi);
+        r &= pr.box;
+        cv::Mat1b hidden = WallsRunningOn(walls, r, ext) / 2;
+        hidden.setTo(kColourHidden, e.colour(r));
+        cv::Mat1f dark;
+        e.gray(r).convertTo(dark, CV_32F, -1.0 / 255, 1.0);
+        dark.setTo(0, hidden);
+        const int core0 = axis == 0 ? box.x - r.x : box.y - r.y;
+        const int core1 = core0 + (axis == 0 ? box.width : box.height);
+        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s);
+        // Narrowed to the flights' width where the block holds more (walls drawn double,
+        // a shaft beside): once.
+        const int across = axis == 0 ? r.height : r.width;
+        if (t.spacing_px > 0 && t.across1 - t.across0 < 0.85 * across && t.across1 - t.across0 >= 0.8 * s) {
+          const cv::Rect sub = axis == 0 ? cv::Rect(0, t.across0, r.width, t.across1 - t.across0)
+                                         : cv::Rect(t.across0, 0, t.across1 - t.across0, r.height);
+          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s);
+          r = cv::Rect(r.tl() + sub.tl(), sub.size());
+        }
+        *rect = r;
+        return t;
+      };
+      Treads best;
+      bool run_x = true;
+      cv::Rect look = box;
+      const int metre = std::max(1, int(std::lround(s)));
+      for (int axis = 0; axis < 2; ++axis) {
+        int lo = 2 * metre, hi = 2 * metre;
+        cv::Rect r;
+        Treads t = look_along(axis, lo, hi, &r);
+        for (int more = 0; more < 6 && t.lines >= 4; ++more) {
+          const int n = axis == 0 ? r.width : r.height;
+          const int start = axis == 0 ? r.x : r.y, plan0 = axis == 0 ? pr.box.x : pr.box.y;
+          const int plan1 = plan0 + (axis == 0 ? pr.box.width : pr.box.height);
+          const bool at_lo = t.first < 1.5 * t.spacing_px && start > plan0 && lo < 4 * metre;
+          const bool at_hi = t.last > n - 1 - 1.5 * t.spacing_px && start + n < plan1 && hi < 4 * metre;
+          if (!at_lo && !at_hi) break;
+          lo += at_lo ? metre : 0, hi += at_hi ? metre : 0;
+          t = look_along(axis, lo, hi, &r);
+        }
+        if (t.lines > best.lines) best = t, run_x = axis == 0, look = r;
+      }
+      if (best.lines < 6) continue;
       // Two flights side by side (a dog-leg stair) when the block is wider than one flight.
-      const double across_m = (run_x ? box.height : box.width) / s;
+      const double across_m = (run_x ? look.height : look.width) / s;
+      // The flights: the run of treads, half a period beyond its end lines, across the
+      // comb's width.
+      const int h = int(std::ceil(0.5 * best.spacing_px));
+      cv::Rect flights = run_x ? cv::Rect(look.x + best.first - h, look.y, best.last - best.first + 2 * h + 1, look.height)
+                               : cv::Rect(look.x, look.y + best.first - h, look.width, best.last - best.first + 2 * h + 1);
+      flights &= pr.box;
+      // (The pieces of one flight cut apart by a label are one staircase.)
+      bool again = false;
+      for (const auto& other : fp.stairs)
+        again = again || (other.box & flights).area() > 0.5 * std::min(other.box.area(), flights.area());
+      if (again) continue;
       FloorPlanPx::StairPx st;
-      st.box = box;
-      st.steps = (best_lines - 1) * (across_m > 1.8 ? 2 : 1);
-      st.tread_px = best_spacing * s;
+      st.box = flights;
+      const int land = int(std::lround(1.5 * s)), side = int(std::lround(0.4 * s));
+      st.reach = run_x ? cv::Rect(flights.x - land, flights.y - side, flights.width + 2 * land, flights.height + 2 * side)
+                       : cv::Rect(flights.x - side, flights.y - land, flights.width + 2 * side, flights.height + 2 * land);
+      st.reach &= pr.box;
+      st.steps = (best.lines - 1) * (across_m > 1.8 ? 2 : 1);
+      st.tread_px = best.spacing_px;
       fp.stairs.push_back(st);
-      cv::Mat1b give = cv::Mat1b::zeros(walls.size());
-      give(box).setTo(255);
-      stair_free |= give & ~thick_walls;
+      cv::Mat1b give = stair_free(flights);
+      give |= ~WallsRunningOn(walls, flights, ext);
     }
   }
 
   // Spaces: free regions inside the outline.
-  cv::Mat1b free_mask = fp.inside & ~((walls | fp.bridges) & ~stair_free);
+  cv::Mat1b free_mask = fp.inside & ~((walls & ~stair_free) | fp.bridges);
   {
     std::vector<cv::Rect> stair_boxes;
     for (const auto& st : fp.stairs) stair_boxes.push_back(st.box);
@@ -1166,7 +1484,53 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   }
   cv::Mat1i sl, ss;
   cv::Mat sc;
-  const int n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+  int n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+  // A staircase is one space: the stair's own lines that stay (a walking line, the
+  // stringers, a landing's outline) part its flights and landings into strips. The regions
+  // that overlap the flights and lie within their reach are joined across gaps up to 0.25 m.
+  if (!fp.stairs.empty()) {
+    const int k = std::max(3, int(std::lround(0.25 * s))) | 1;
+    bool joined = false;
+    for (const auto& st : fp.stairs) {
+      const cv::Rect r = st.reach;
+      const cv::Rect touch = st.box & r;
+      std::map<int, int> in_reach;
+      std::vector<int> touching;
+      for (int y = r.y; y < r.y + r.height; ++y)
+        for (int x = r.x; x < r.x + r.width; ++x)
+          if (const int l = sl(y, x); l > 0) {
+            ++in_reach[l];
+            if (touch.contains(cv::Point(x, y)) &&
+                std::find(touching.begin(), touching.end(), l) == touching.end())
+              touching.push_back(l);
+          }
+      cv::Mat1b pieces = cv::Mat1b::zeros(r.size());
+      int count = 0;
+      for (int l : touching)
+        if (in_reach[l] >= 0.8 * ss(l, cv::CC_STAT_AREA)) {
+          pieces |= sl(r) == l;
+          ++count;
+        }
+      if (count < 2) continue;
+      cv::morphologyEx(pieces, pieces, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+      free_mask(r) |= pieces & fp.inside(r);
+      joined = true;
+    }
+    if (joined) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+    // A staircase run into a larger space (its door to the corridor not closed: under the
+    // you-are-here marker, as often as not) takes its treads back: the corridor is not
+    // to take the staircase's shape.
+    bool leaked = false;
+    for (const auto& st : fp.stairs) {
+      const cv::Point c(st.box.x + st.box.width / 2, st.box.y + st.box.height / 2);
+      const int l = sl(c.y, c.x);
+      if (l <= 0 || ss(l, cv::CC_STAT_AREA) <= 2.0 * st.reach.area()) continue;
+      const cv::Rect r = st.reach;
+      free_mask(r) = fp.inside(r) & ~(walls(r) | fp.bridges(r)) & ~fp.cuts(r);
+      leaked = true;
+    }
+    if (leaked) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+  }
   const double min_area_px = opt.min_space_area_m2 * s * s;
   // Local wall thickness, to tell courtyards (all exterior walls around) from rooms.
   cv::Mat1f thick;
@@ -1256,8 +1620,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     if (sp.rings.empty()) continue;
     sp.kind = sp.area_px / (sp.width_px * sp.width_px) > opt.corridor_elongation ? SpaceKind::kCorridor : SpaceKind::kRoom;
     for (auto& st : fp.stairs) {
+      // (A region much larger than the flights' reach is the staircase run into a corridor
+      // through a door not closed: it keeps its kind.)
       const cv::Point c(st.box.x + st.box.width / 2, st.box.y + st.box.height / 2);
-      if (sl(c.y, c.x) == i) {
+      if (sl(c.y, c.x) == i && area <= 2.0 * st.reach.area()) {
         sp.kind = SpaceKind::kStairs;
         st.space = int(fp.spaces.size());
       }
@@ -1281,6 +1647,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::imwrite(d + "/signs.png", signs);
     cv::imwrite(d + "/hair.png", hair);
     cv::imwrite(d + "/dark.png", e.dark);
+    cv::imwrite(d + "/gray.png", e.gray);
     cv::imwrite(d + "/colour.png", e.colour);
     cv::imwrite(d + "/raw.png", raw);
     cv::imwrite(d + "/labels.png", label_ink);

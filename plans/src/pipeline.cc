@@ -206,10 +206,19 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
 
   Storey s;
   s.index = opt.storey;
-  // Storey height from the counted steps (the median staircase), else the default.
+  // Storey height from the counted steps (the median staircase), else the default. A count
+  // that makes no storey (under 2.2 m, over 6 m: a flight cut short by a sign, a landing's
+  // lines counted on) is reported and left out.
   std::vector<int> steps;
-  for (const auto& st : fp.stairs)
-    if (st.steps >= 8 && st.steps <= 40) steps.push_back(st.steps);
+  for (const auto& st : fp.stairs) {
+    const double h = st.steps * opt.riser_m;
+    const bool storey = h >= 2.2 && h <= 6.0;
+    if (storey) steps.push_back(st.steps);
+    rep->Add(Code::kPlanStairsCounted, Severity::kInfo, "stairs", "",
+             std::to_string(st.steps) + " steps counted at (" + std::to_string(st.box.x + st.box.width / 2) + ", " +
+                 std::to_string(st.box.y + st.box.height / 2) + ") px, tread " + FormatFixed(st.tread_px, 1) + " px: " +
+                 FormatFixed(h, 2) + " m" + (storey ? "" : ", no storey height: left out"));
+  }
   std::sort(steps.begin(), steps.end());
   if (!steps.empty()) {
     s.height_m = steps[steps.size() / 2] * opt.riser_m;

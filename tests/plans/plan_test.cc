@@ -852,6 +852,51 @@ GeneratedRun RunOnGeneratedWorld(const samples::WorldOptions& wo, Report* report
   return g;
 }
 
+// A stair room (4.5 x 4 m) at one end of a 12 x 6 m building drawn at 18 px/m: two flights of
+// 9 steps side by side (10 tread lines each, 0.28 m apart, 1 px thin), each with a walking
+// line, a red sign over two treads. Blurred as a camera leaves it, the treads merge into
+// blocks of ink.
+cv::Mat3f StairRoom(bool treads) {
+  const double s = 18.0;
+  cv::Mat3f img(300, 460, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  auto P = [&](double x, double y) { return cv::Point(int(std::lround(100 + x * s)), int(std::lround(60 + y * s))); };
+  cv::rectangle(img, P(0, 0), P(12, 6), k, 5);       // the building
+  cv::line(img, P(4.5, 0), P(4.5, 4), k, 3);         // the stair room's wall
+  cv::line(img, P(0, 4), P(12, 4), k, 3);            // the corridor's wall, two doors in it
+  cv::line(img, P(3.2, 4), P(4.1, 4), cv::Scalar(245, 245, 245), 5);
+  cv::line(img, P(7, 4), P(7.9, 4), cv::Scalar(245, 245, 245), 5);
+  cv::putText(img, "B2", P(7.6, 2.2), cv::FONT_HERSHEY_SIMPLEX, 0.4, k, 1, cv::LINE_AA);  // a room, no courtyard
+  if (treads) {
+    for (int f = 0; f < 2; ++f) {
+      const double y0 = 0.4 + f * 1.25, y1 = y0 + 1.1;  // the flight's sides
+      for (int t = 0; t <= 9; ++t) cv::line(img, P(0.9 + t * 0.28, y0), P(0.9 + t * 0.28, y1), k, 2);
+      cv::line(img, P(0.9, y0), P(0.9 + 9 * 0.28, y0), k, 1, cv::LINE_AA);
+      cv::line(img, P(0.9, y1), P(0.9 + 9 * 0.28, y1), k, 1, cv::LINE_AA);
+      cv::line(img, P(0.9, (y0 + y1) / 2), P(0.9 + 9 * 0.28 + 0.3, (y0 + y1) / 2), k, 1, cv::LINE_AA);
+    }
+    cv::rectangle(img, P(1.7, 1.9), P(2.2, 2.4), cv::Scalar(30, 30, 220), cv::FILLED);  // the sign
+  }
+  return img;
+}
+
+TEST(PlanStages, StairTreadsAreCountedOnTheGreyImage) {
+  const cv::Mat3b photo = Photographed(StairRoom(true), 1.2, 1.5, 23);
+  const plans::FloorPlanPx fp = ExtractAt(photo, 18.0);
+  ASSERT_EQ(fp.stairs.size(), 1u) << "one staircase";
+  EXPECT_EQ(fp.stairs[0].steps, 18) << "nine steps a flight, two flights";
+  EXPECT_NEAR(fp.stairs[0].tread_px / 18.0, 0.28, 0.03);
+  // The staircase is one space: its flights' lines do not part it into strips.
+  ASSERT_GE(fp.stairs[0].space, 0);
+  int stairs = 0;
+  for (const auto& sp : fp.spaces) stairs += sp.kind == SpaceKind::kStairs;
+  EXPECT_EQ(stairs, 1);
+  EXPECT_GT(fp.spaces[size_t(fp.stairs[0].space)].area_px, 0.8 * 4.3 * 3.8 * 18 * 18) << "the whole stair room";
+  EXPECT_EQ(fp.spaces.size(), 3u) << "the stair room, the room beside it and the corridor";
+  // Without treads: no staircase.
+  EXPECT_TRUE(ExtractAt(Photographed(StairRoom(false), 1.2, 1.5, 23), 18.0).stairs.empty());
+}
+
 // Worlds that once went wrong, each for a reason of its own (regression floors, far below
 // what they score now): 13, a scale-bar label misread five times too long, fitted to a small
 // neighbour; 14, a sheet whose side edges were not traced, rectified 8 % too long from an

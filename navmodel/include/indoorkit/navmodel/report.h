@@ -88,6 +88,7 @@ enum class Code : int {
   kPlanPanelsCut = 1417,
   kPlanSplitAtLabels = 1418,
   kPlanLabelsOutOfWalls = 1419,
+  kPlanStairsCounted = 1420,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
