@@ -1518,14 +1518,17 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     }
     if (joined) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
     // A staircase run into a larger space (its door to the corridor not closed: under the
-    // you-are-here marker, as often as not) takes its treads back: the corridor is not
-    // to take the staircase's shape.
+    // you-are-here marker, as often as not; more of the region outside the flights' reach
+    // than in it) takes its treads back: the corridor is not to take the staircase's shape.
     bool leaked = false;
-    for (const auto& st : fp.stairs) {
+    for (auto& st : fp.stairs) {
       const cv::Point c(st.box.x + st.box.width / 2, st.box.y + st.box.height / 2);
       const int l = sl(c.y, c.x);
-      if (l <= 0 || ss(l, cv::CC_STAT_AREA) <= 2.0 * st.reach.area()) continue;
+      if (l <= 0) continue;
       const cv::Rect r = st.reach;
+      const int in_reach = cv::countNonZero(sl(r) == l);
+      st.leaked = ss(l, cv::CC_STAT_AREA) > 2 * in_reach;
+      if (!st.leaked) continue;
       free_mask(r) = fp.inside(r) & ~(walls(r) | fp.bridges(r)) & ~fp.cuts(r);
       leaked = true;
     }
@@ -1620,10 +1623,9 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     if (sp.rings.empty()) continue;
     sp.kind = sp.area_px / (sp.width_px * sp.width_px) > opt.corridor_elongation ? SpaceKind::kCorridor : SpaceKind::kRoom;
     for (auto& st : fp.stairs) {
-      // (A region much larger than the flights' reach is the staircase run into a corridor
-      // through a door not closed: it keeps its kind.)
+      // (A staircase run into a corridor through a door not closed leaves it its kind.)
       const cv::Point c(st.box.x + st.box.width / 2, st.box.y + st.box.height / 2);
-      if (sl(c.y, c.x) == i && area <= 2.0 * st.reach.area()) {
+      if (sl(c.y, c.x) == i && !st.leaked) {
         sp.kind = SpaceKind::kStairs;
         st.space = int(fp.spaces.size());
       }

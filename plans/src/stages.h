@@ -64,6 +64,7 @@ struct FloorPlanPx {
   struct StairPx {
     cv::Rect box;     // the flights
     cv::Rect reach;   // the flights and their landings (the staircase's pieces are joined in it)
+    bool leaked = false;  // run into a larger space through a door not closed: treads kept as walls
     int steps = 0;    // counted treads of all flights
     int space = -1;   // index into spaces
     double tread_px = 0;  // median tread spacing: a scale cue (treads are 0.26-0.31 m)

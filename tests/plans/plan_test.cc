@@ -852,21 +852,22 @@ GeneratedRun RunOnGeneratedWorld(const samples::WorldOptions& wo, Report* report
   return g;
 }
 
-// A stair room (4.5 x 4 m) at one end of a 12 x 6 m building drawn at 18 px/m: two flights of
-// 9 steps side by side (10 tread lines each, 0.28 m apart, 1 px thin), each with a walking
-// line, a red sign over two treads. Blurred as a camera leaves it, the treads merge into
-// blocks of ink.
-cv::Mat3f StairRoom(bool treads) {
+// A stair room (4.5 x 4 m) at one end of a 16 x 6 m building drawn at 18 px/m: two flights of
+// 9 steps side by side (10 tread lines each, 0.28 m apart, 2 px), each with a walking line
+// in 1 px, a red sign over two treads; its door to the corridor `door_m` wide. Blurred as a
+// camera leaves it, the treads merge into blocks of ink.
+cv::Mat3f StairRoom(bool treads, double door_m = 0.9) {
   const double s = 18.0;
   cv::Mat3f img(300, 460, cv::Vec3f(245, 245, 245));
   const cv::Scalar k(0, 0, 0);
   auto P = [&](double x, double y) { return cv::Point(int(std::lround(100 + x * s)), int(std::lround(60 + y * s))); };
-  cv::rectangle(img, P(0, 0), P(12, 6), k, 5);       // the building
+  cv::rectangle(img, P(0, 0), P(16, 6), k, 5);       // the building
   cv::line(img, P(4.5, 0), P(4.5, 4), k, 3);         // the stair room's wall
-  cv::line(img, P(0, 4), P(12, 4), k, 3);            // the corridor's wall, two doors in it
-  cv::line(img, P(3.2, 4), P(4.1, 4), cv::Scalar(245, 245, 245), 5);
-  cv::line(img, P(7, 4), P(7.9, 4), cv::Scalar(245, 245, 245), 5);
-  cv::putText(img, "B2", P(7.6, 2.2), cv::FONT_HERSHEY_SIMPLEX, 0.4, k, 1, cv::LINE_AA);  // a room, no courtyard
+  cv::line(img, P(0, 4), P(16, 4), k, 3);            // the corridor's wall, two doors in it
+  cv::line(img, P(4.1 - door_m, 4), P(4.1, 4), cv::Scalar(245, 245, 245), 5);
+  cv::line(img, P(9, 4), P(9.9, 4), cv::Scalar(245, 245, 245), 5);
+  cv::putText(img, "B2", P(9.6, 2.2), cv::FONT_HERSHEY_SIMPLEX, 0.4, k, 1, cv::LINE_AA);  // a room, no courtyard
+  cv::line(img, P(1, 5), P(15, 5), cv::Scalar(60, 160, 30), 3);                              // the route line
   if (treads) {
     for (int f = 0; f < 2; ++f) {
       const double y0 = 0.4 + f * 1.25, y1 = y0 + 1.1;  // the flight's sides
@@ -895,6 +896,23 @@ TEST(PlanStages, StairTreadsAreCountedOnTheGreyImage) {
   EXPECT_EQ(fp.spaces.size(), 3u) << "the stair room, the room beside it and the corridor";
   // Without treads: no staircase.
   EXPECT_TRUE(ExtractAt(Photographed(StairRoom(false), 1.2, 1.5, 23), 18.0).stairs.empty());
+}
+
+TEST(PlanStages, AStaircaseOpenToTheCorridorKeepsItsTreads) {
+  // The stair room's door 2.6 m wide, beyond the bridging (as a door under the you-are-here
+  // marker is on generated plans): the treads given back to the free space would make the
+  // flights part of the corridor, and the corridor the staircase. The steps are still
+  // counted; the flights stay out of every space and no space is called stairs.
+  const plans::FloorPlanPx fp = ExtractAt(Photographed(StairRoom(true, 2.6), 1.2, 1.5, 29), 18.0);
+  ASSERT_EQ(fp.stairs.size(), 1u);
+  EXPECT_EQ(fp.stairs[0].steps, 18);
+  EXPECT_EQ(fp.stairs[0].space, -1);
+  const cv::Rect& f = fp.stairs[0].box;
+  const cv::Point2f centre(float(f.x + f.width / 2), float(f.y + f.height / 2));
+  for (const auto& sp : fp.spaces) {
+    EXPECT_NE(sp.kind, SpaceKind::kStairs);
+    EXPECT_LT(cv::pointPolygonTest(sp.rings[0], centre, false), 0) << "the flights are in a space";
+  }
 }
 
 // Worlds that once went wrong, each for a reason of its own (regression floors, far below
