@@ -901,8 +901,9 @@ cv::Mat1b WallsRunningOn(const cv::Mat1b& walls, const cv::Rect& box, int ext) {
   return keep;
 }
 
-// The ink of `mask` in straight runs of at least `len` px along a row or a column.
-cv::Mat1b LongRuns(const cv::Mat1b& mask, int len) {
+// The ink of `mask` in straight runs of at least `len` px along a row (RowRuns) or a row or a
+// column (LongRuns).
+cv::Mat1b RowRuns(const cv::Mat1b& mask, int len) {
   cv::Mat1b out = cv::Mat1b::zeros(mask.size());
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols;) {
@@ -915,18 +916,12 @@ cv::Mat1b LongRuns(const cv::Mat1b& mask, int len) {
       if (e - x >= len) out.row(y).colRange(x, e).setTo(255);
       x = e;
     }
-  for (int x = 0; x < mask.cols; ++x)
-    for (int y = 0; y < mask.rows;) {
-      if (!mask(y, x)) {
-        ++y;
-        continue;
-      }
-      int e = y;
-      while (e < mask.rows && mask(e, x)) ++e;
-      if (e - y >= len) out.col(x).rowRange(y, e).setTo(255);
-      y = e;
-    }
   return out;
+}
+
+cv::Mat1b LongRuns(const cv::Mat1b& mask, int len) {
+  const cv::Mat1b cols = RowRuns(mask.t(), len);
+  return RowRuns(mask, len) | cv::Mat1b(cols.t());
 }
 
 constexpr uchar kColourHidden = 255;  // in TreadsAlong's mask: a sign or a label over the line (else a wall)
