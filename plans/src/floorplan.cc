@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <thread>
 
@@ -981,10 +982,11 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
   // the strongest period's share of the whole (about 1 for a pure comb; a comb of thin lines
   // keeps its fundamental strongest).
   const int m = int(qc.size());
+  std::vector<double> hann(static_cast<size_t>(m));
+  for (int k = 0; k < m; ++k) hann[size_t(k)] = 0.5 - 0.5 * std::cos(2 * M_PI * (k + 0.5) / m);
   double r0 = 0;
   for (int k = 0; k < m; ++k) {
-    const double w = 0.5 - 0.5 * std::cos(2 * M_PI * (k + 0.5) / m);
-    qc[size_t(k)] = std::clamp(qc[size_t(k)], -clip, clip) * w;
+    qc[size_t(k)] = std::clamp(qc[size_t(k)], -clip, clip) * hann[size_t(k)];
     r0 += qc[size_t(k)] * qc[size_t(k)];
   }
   if (r0 <= 1e-12 || max_px <= min_px || m < 4 * min_px) return out;
@@ -1001,6 +1003,8 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
   // stretch: the well between two flights, a walking line).
   {
     const double zn = std::hypot(zre, zim);
+    std::vector<double> cosine(static_cast<size_t>(m)), sine(static_cast<size_t>(m));
+    for (int i = 0; i < m; ++i) cosine[size_t(i)] = std::cos(2 * M_PI * i / period), sine[size_t(i)] = std::sin(2 * M_PI * i / period);
     std::vector<double> c(size_t(across), 0.0);
     for (int j = 0; j < across; ++j) {
       double mean = 0;
@@ -1012,9 +1016,9 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
       double re = 0, im = 0;
       for (int k = core0; k < core1; ++k) {
         if (off(j, k)) continue;
-        const int i = k - core0;
-        const double v = (at(j, k) - mean) * (0.5 - 0.5 * std::cos(2 * M_PI * (i + 0.5) / m));
-        re += v * std::cos(2 * M_PI * i / period), im += v * std::sin(2 * M_PI * i / period);
+        const size_t i = size_t(k - core0);
+        const double v = (at(j, k) - mean) * hann[i];
+        re += v * cosine[i], im += v * sine[i];
       }
       c[size_t(j)] = (re * zre + im * zim) / zn;
     }
@@ -1044,8 +1048,8 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
   const double phase = std::atan2(zim, zre) / (2 * M_PI) * period;  // a line, from core0
   double k0 = core0 + phase;
   while (k0 - period >= 0) k0 -= period;
+  const int h = std::max(1, int(std::lround(0.5 * period)));  // half a period
   auto is_line = [&](int k) {
-    const int h = std::max(1, int(std::lround(0.5 * period)));
     const int m0 = std::max(0, k - h), m1 = std::min(n - 1, k + h);
     int on = 0, seen = 0;
     for (int j = 0; j < across; ++j) {
@@ -1079,7 +1083,6 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
   // either side) than the median line is a wall (the landing's, the room's) at the period by
   // chance.
   {
-    const int h = std::max(1, int(std::lround(0.5 * period)));
     auto contrast = [&](int k) { return p[size_t(k)] - 0.5 * (p[size_t(std::max(0, k - h))] + p[size_t(std::min(n - 1, k + h))]); };
     std::vector<double> amp;
     for (size_t i = 0; i < pos.size(); ++i)
@@ -1345,8 +1348,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // the treads merge into a solid block in the ink at the usual scales (10-30 px/m), so the
   // ink only proposes the blocks (the treads' gaps closed, then opened by a square wider than
   // any wall) and the treads are counted on the grey darkness (TreadsAlong). The walls
-  // round the flights (lines running on beyond the block) stay; the rest of the block goes
-  // back to the free space, so that the staircase is one space.
+  // round the flights (lines running on beyond them) stay; the rest of the flights goes back
+  // to the free space, so that the staircase is one space.
   cv::Mat1b stair_free = cv::Mat1b::zeros(walls.size());
   {
     // Treads are drawn as lines, not hairlines: a hairline the enhancement could not see
@@ -1361,32 +1364,27 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     const int ko = std::max(3, int(std::lround(0.6 * s)));
     const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(ko, ko));
     cv::morphologyEx(flights_h | flights_v, blocks, cv::MORPH_OPEN, kernel);
+    // Blocks 0.8-12 m across (offset by `at`); with `split`, one larger is the flights that
+    // abut a wall thick enough to stay in the blocks, one block with the wall network: its
+    // walls running on for 5 m taken out, they are blocks of their own.
     std::vector<cv::Rect> boxes;
-    auto blocks_of = [&](const cv::Mat1b& m, std::vector<std::pair<cv::Rect, cv::Mat1b>>* out) {
+    std::function<void(const cv::Mat1b&, cv::Point, bool)> add_blocks = [&](const cv::Mat1b& m, cv::Point at, bool split) {
       cv::Mat1i bl, bs;
       cv::Mat bc;
       const int bn = cv::connectedComponentsWithStats(m, bl, bs, bc, 8, CV_32S);
       for (int i = 1; i < bn; ++i) {
         const cv::Rect b(bs(i, cv::CC_STAT_LEFT), bs(i, cv::CC_STAT_TOP), bs(i, cv::CC_STAT_WIDTH), bs(i, cv::CC_STAT_HEIGHT));
-        if (std::min(b.width, b.height) >= 0.8 * s) out->push_back({b, bl(b) == i});
+        if (std::min(b.width, b.height) < 0.8 * s) continue;
+        if (std::max(b.width, b.height) <= 12 * s) {
+          boxes.push_back(b + at);
+        } else if (split) {
+          cv::Mat1b part = (bl(b) == i) & ~LongRuns(walls(b + at), int(std::lround(5.0 * s)));
+          cv::morphologyEx(part, part, cv::MORPH_OPEN, kernel);
+          add_blocks(part, b.tl() + at, false);
+        }
       }
     };
-    std::vector<std::pair<cv::Rect, cv::Mat1b>> found;
-    blocks_of(blocks, &found);
-    for (const auto& [b, m] : found) {
-      if (std::max(b.width, b.height) <= 12 * s) {
-        boxes.push_back(b + roi.tl());
-        continue;
-      }
-      // Flights that abut a wall thick enough to stay in the blocks are one block with the
-      // wall network: its walls running on for 5 m taken out, they are blocks of their own.
-      cv::Mat1b part = m & ~LongRuns(walls(b + roi.tl()), int(std::lround(5.0 * s)));
-      cv::morphologyEx(part, part, cv::MORPH_OPEN, kernel);
-      std::vector<std::pair<cv::Rect, cv::Mat1b>> parts;
-      blocks_of(part, &parts);
-      for (const auto& pb : parts)
-        if (std::max(pb.first.width, pb.first.height) <= 12 * s) boxes.push_back(pb.first + b.tl() + roi.tl());
-    }
+    add_blocks(blocks, roi.tl(), true);
     const int ext = std::max(3, int(std::lround(0.6 * s)));
     for (const cv::Rect& box : boxes) {
       // Looked at along the run two metres beyond the block either way, and a metre further
@@ -1488,25 +1486,22 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     bool joined = false;
     for (const auto& st : fp.stairs) {
       const cv::Rect r = st.reach;
-      const cv::Rect touch = st.box & r;
-      std::map<int, int> in_reach;
-      std::vector<int> touching;
+      std::map<int, std::pair<int, bool>> in_reach;  // label: its pixels in the reach, whether on the flights
       for (int y = r.y; y < r.y + r.height; ++y)
         for (int x = r.x; x < r.x + r.width; ++x)
           if (const int l = sl(y, x); l > 0) {
-            ++in_reach[l];
-            if (touch.contains(cv::Point(x, y)) &&
-                std::find(touching.begin(), touching.end(), l) == touching.end())
-              touching.push_back(l);
+            auto& [count, on_flights] = in_reach[l];
+            ++count;
+            on_flights = on_flights || st.box.contains(cv::Point(x, y));
           }
-      cv::Mat1b pieces = cv::Mat1b::zeros(r.size());
+      std::vector<char> piece(size_t(n), 0);
       int count = 0;
-      for (int l : touching)
-        if (in_reach[l] >= 0.8 * ss(l, cv::CC_STAT_AREA)) {
-          pieces |= sl(r) == l;
-          ++count;
-        }
+      for (const auto& [l, c] : in_reach)
+        if (c.second && c.first >= 0.8 * ss(l, cv::CC_STAT_AREA)) piece[size_t(l)] = 1, ++count;
       if (count < 2) continue;
+      cv::Mat1b pieces(r.size());
+      for (int y = 0; y < r.height; ++y)
+        for (int x = 0; x < r.width; ++x) pieces(y, x) = piece[size_t(sl(r.y + y, r.x + x))] ? 255 : 0;
       cv::morphologyEx(pieces, pieces, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
       free_mask(r) |= pieces & fp.inside(r);
       joined = true;
@@ -1517,8 +1512,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // than in it) takes its treads back: the corridor is not to take the staircase's shape.
     bool leaked = false;
     for (auto& st : fp.stairs) {
-      const cv::Point c(st.box.x + st.box.width / 2, st.box.y + st.box.height / 2);
-      const int l = sl(c.y, c.x);
+      const int l = sl(st.Centre());
       if (l <= 0) continue;
       const cv::Rect r = st.reach;
       const int in_reach = cv::countNonZero(sl(r) == l);
@@ -1619,8 +1613,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     sp.kind = sp.area_px / (sp.width_px * sp.width_px) > opt.corridor_elongation ? SpaceKind::kCorridor : SpaceKind::kRoom;
     for (auto& st : fp.stairs) {
       // (A staircase run into a corridor through a door not closed leaves it its kind.)
-      const cv::Point c(st.box.x + st.box.width / 2, st.box.y + st.box.height / 2);
-      if (sl(c.y, c.x) == i && !st.leaked) {
+      if (sl(st.Centre()) == i && !st.leaked) {
         sp.kind = SpaceKind::kStairs;
         st.space = int(fp.spaces.size());
       }

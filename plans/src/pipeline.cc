@@ -215,8 +215,8 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     const bool storey = h >= 2.2 && h <= 6.0;
     if (storey) steps.push_back(st.steps);
     rep->Add(Code::kPlanStairsCounted, Severity::kInfo, "stairs", "",
-             std::to_string(st.steps) + " steps counted at (" + std::to_string(st.box.x + st.box.width / 2) + ", " +
-                 std::to_string(st.box.y + st.box.height / 2) + ") px, tread " + FormatFixed(st.tread_px, 1) + " px: " +
+             std::to_string(st.steps) + " steps counted at (" + std::to_string(st.Centre().x) + ", " +
+                 std::to_string(st.Centre().y) + ") px, tread " + FormatFixed(st.tread_px, 1) + " px: " +
                  FormatFixed(h, 2) + " m" + (storey ? "" : ", no storey height: left out"));
   }
   std::sort(steps.begin(), steps.end());

@@ -68,6 +68,7 @@ struct FloorPlanPx {
     int steps = 0;    // counted treads of all flights
     int space = -1;   // index into spaces
     double tread_px = 0;  // median tread spacing: a scale cue (treads are 0.26-0.31 m)
+    cv::Point Centre() const { return {box.x + box.width / 2, box.y + box.height / 2}; }
   };
   std::vector<StairPx> stairs;
   bool you_are_here = false;
