@@ -473,12 +473,13 @@ cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Mat3b& hsv, int min_satur
 }
 
 // Closes, row by row, the gap between two wall runs when it is at most max_gap wide not
-// counting sign pixels (a wall hidden by a sign), and at most max_total in all. A gap whose
-// both ends are faces of walls running across it (`across`: the runs along the other axis,
-// reaching `reach` pixels to one side at least) lies between two parallel walls: a corridor
-// narrower than a door gap, crossed where the partitions on either side meet it in line
-// (seed 24: its ring corridor was cut at every pair). A door lies between a wall's end and a
-// wall or a face, never between two faces.
+// counting sign pixels (a wall hidden by a sign), each stretch between signs by itself (a
+// sign hung between two doors hides the wall stub between them, and the two doors are wider
+// than one), and at most max_total in all. A gap whose both ends are faces of walls running
+// across it (`across`: the runs along the other axis, reaching `reach` pixels to one side at
+// least) lies between two parallel walls: a corridor narrower than a door gap, crossed where
+// the partitions on either side meet it in line (seed 24: its ring corridor was cut at every
+// pair). A door lies between a wall's end and a wall or a face, never between two faces.
 cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const cv::Mat1b& across, int max_gap,
                           int max_total, int reach) {
   cv::Mat1b out = cv::Mat1b::zeros(runs.size());
@@ -501,17 +502,67 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const c
     const uchar* sg = signs.ptr<uchar>(y);
     uchar* o = out.ptr<uchar>(y);
     int last_end = -1;  // last wall pixel of the previous run
-    int open = 0;       // non-sign pixels since it
+    int open = 0;       // non-sign pixels since it, or since the last sign
+    int widest = 0;     // the most of them
     for (int x = 0; x < runs.cols; ++x) {
       if (r[x]) {
-        if (last_end >= 0 && x - last_end - 1 > 0 && open <= max_gap && x - last_end - 1 <= max_total &&
+        if (last_end >= 0 && x - last_end - 1 > 0 && std::max(widest, open) <= max_gap && x - last_end - 1 <= max_total &&
             !(face(last_end, y, -1) && face(x, y, 1)))
           std::fill(o + last_end + 1, o + x, uchar(255));
         last_end = x;
-        open = 0;
+        open = widest = 0;
       } else if (!sg[x]) {
         ++open;
+      } else {
+        widest = std::max(widest, open);
+        open = 0;
       }
+    }
+  }
+  return out;
+}
+
+// A wall that runs into a sign (or the marker) hung over it runs on beneath it, along its
+// rows: the corner a sign hides, where a door's frame meets the wall, is closed on the wall's
+// line (a door beside a hidden corner was open on generated plans: the skeleton end prolonged
+// across it found no wall). Looked at are the spans of `hidden` along a row up to `max_span`
+// long with a run's end within 2 pixels of an end of theirs. Without `stop`, the spans with
+// runs at both ends are filled (a wall passing beneath); with it, those with a run at one end
+// (a wall ending beneath: a corner, a T), from that end up to the first pixel of `stop` (the
+// walls across, and those passing beneath), or to the middle without one (the sign is hung
+// centred on the wall the other meets: filled on, the wall would stand out of it, and its end
+// prolonged across a corridor cut it).
+cv::Mat1b RunsUnderSigns(const cv::Mat1b& runs, const cv::Mat1b& hidden, const cv::Mat1b* stop, int max_span) {
+  cv::Mat1b out = cv::Mat1b::zeros(runs.size());
+  for (int y = 0; y < runs.rows; ++y) {
+    const uchar* r = runs.ptr<uchar>(y);
+    const uchar* h = hidden.ptr<uchar>(y);
+    const uchar* st = stop ? stop->ptr<uchar>(y) : nullptr;
+    uchar* o = out.ptr<uchar>(y);
+    auto run_near = [&](int x0, int dir) {
+      for (int k = 0; k < 3; ++k)
+        if (const int x = x0 + dir * k; x >= 0 && x < runs.cols && r[x]) return true;
+      return false;
+    };
+    for (int x = 0; x < runs.cols;) {
+      if (!h[x]) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end < runs.cols && h[end]) ++end;
+      const bool before = run_near(x - 1, -1), after = run_near(end, 1);
+      if (end - x > max_span || before == after) {
+        if (!st && before && after && end - x <= max_span) std::fill(o + x, o + end, uchar(255));
+      } else if (st) {
+        const int dir = before ? 1 : -1, from = before ? x : end - 1, to = before ? end : x - 1;
+        const int mid = (x + end) / 2 + 2 * dir;
+        int p = from;
+        while (p != to && !st[p]) p += dir;
+        const int last = p != to ? p : mid;  // the wall met, or the middle
+        for (int q = from; q != last + dir; q += dir) o[q] = 255;
+      }
+      x = end;
     }
   }
   return out;
@@ -1135,6 +1186,115 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
   return out;
 }
 
+// The you-are-here marker: a red blob that is not a square sign, nor part of one; the widest
+// such red (a pin, a dot). `mask` holds its red (the sign stages' hue classes and colour
+// saturation, its centre dot filled): found before the bridging, which sees through it as
+// through a sign (the marker stands before a door as often as not, and hides what walls it
+// is printed over).
+struct YouAreHerePx {
+  bool found = false;
+  cv::Point2d centre;  // of the largest circle inscribed in its red
+  cv::Mat1b mask;
+};
+
+YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int smin, double s) {
+  YouAreHerePx marker;
+  // Red as the symbol stages take it (SignBlobs' hue classes, the colour mask's saturation):
+  // a narrower band lost a small marker's ring, blurred to an orange-red.
+  cv::Mat1b red, red2;
+  cv::inRange(hsv, cv::Scalar(0, smin, 70), cv::Scalar(kRedHueEnd - 1, 255, 255), red);
+  cv::inRange(hsv, cv::Scalar(kRedHueStart, smin, 70), cv::Scalar(180, 255, 255), red2);
+  red |= red2;
+  red &= inside;
+  cv::Mat1i rl, rs;
+  cv::Mat rc;
+  const int rn = cv::connectedComponentsWithStats(red, rl, rs, rc, 8, CV_32S);
+  struct Blob {
+    cv::Rect box;
+    double fill;
+    bool square_sign;
+    cv::Point centre;  // of the largest inscribed circle
+    double inscribed;  // its radius
+    int label;
+  };
+  std::vector<Blob> blobs;
+  for (int i = 1; i < rn; ++i) {
+    const int a = rs(i, cv::CC_STAT_AREA);
+    const int w = rs(i, cv::CC_STAT_WIDTH), h = rs(i, cv::CC_STAT_HEIGHT);
+    // (Up to 5 m: a marker drawn touching a sign is one blob with it.)
+    if (a < 0.04 * s * s || w > 5 * s || h > 5 * s) continue;
+    const cv::Rect box(rs(i, cv::CC_STAT_LEFT), rs(i, cv::CC_STAT_TOP), w, h);
+    cv::Mat1b m = rl(box) == i;
+    // A square sign's convex hull is its box, whatever its pictogram leaves of the red
+    // inside (telephone signs, 0.7-0.8 of their box red, were taken for the marker on a
+    // real plan); a disc's hull fills 0.785 of its box, a pin with its wedge less. (Not the
+    // sign's corners: signs printed with a white rim or round corners leave them pale.)
+    double hull_fill = 0;
+    {
+      std::vector<cv::Point> pts;
+      cv::findNonZero(m, pts);
+      std::vector<cv::Point> hull;
+      cv::convexHull(pts, hull);
+      hull_fill = (cv::contourArea(hull) + 0.5 * cv::arcLength(hull, true)) / (w * h);
+    }
+    const bool square_sign = w > 6 && h > 6 && hull_fill > 0.85;
+    {
+      // Fill the white centre dot (small and round; a pictogram is neither): the marker's
+      // centre is then the centre of the largest inscribed circle.
+      std::vector<std::vector<cv::Point>> cs;
+      std::vector<cv::Vec4i> hier;
+      cv::Mat1b tmp = m.clone();
+      cv::findContours(tmp, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+      for (size_t c = 0; c < cs.size(); ++c) {
+        if (hier[c][3] < 0) continue;
+        const double ha = cv::contourArea(cs[c]), hp = cv::arcLength(cs[c], true);
+        if (ha < M_PI * 0.16 * s * s && hp > 0 && 4 * M_PI * ha / (hp * hp) > 0.6)
+          cv::drawContours(m, cs, int(c), 255, cv::FILLED);
+      }
+    }
+    // (Padded with paper: the transform takes what lies beyond the image for red.)
+    cv::Mat1b padded;
+    cv::copyMakeBorder(m, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::Mat1f mdt;
+    cv::distanceTransform(padded, mdt, cv::DIST_L2, 3);
+    cv::Point at;
+    double inscribed = 0;
+    cv::minMaxLoc(mdt, nullptr, &inscribed, nullptr, &at);
+    at -= cv::Point(1, 1);
+    // (The share of its box that is red: a disc 0.785, a pin less; a blob filling its box
+    // more than 0.82 is a solid patch, no marker.)
+    blobs.push_back({box, double(a) / (w * h), square_sign, box.tl() + at, inscribed, i});
+  }
+  double best = 0;
+  int label = 0;
+  cv::Rect box;
+  for (const Blob& b : blobs) {
+    if (b.square_sign || b.fill >= 0.82) continue;
+    // A ring or a flame inside a sign's red frame (a fire-alarm sign) is the sign's.
+    const cv::Point mid = b.box.tl() + cv::Point(b.box.width / 2, b.box.height / 2);
+    if (std::any_of(blobs.begin(), blobs.end(), [&](const Blob& o) { return o.square_sign && o.box.contains(mid); })) continue;
+    // The marker is a disc (a pin, a dot): the widest red, where the glyphs of its red
+    // label, as many pixels, are strokes (the largest blob was a word's letters).
+    const double score = b.inscribed;
+    if (score > best) {
+      best = score;
+      marker.found = true;
+      marker.centre = cv::Point2d(b.centre);
+      label = b.label;
+      box = b.box;
+    }
+  }
+  marker.mask = cv::Mat1b::zeros(hsv.size());
+  if (marker.found) {
+    // With its white dot: all of it hides what lies below.
+    std::vector<std::vector<cv::Point>> cs;
+    cv::findContours(cv::Mat1b(rl(box) == label), cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    cv::Mat1b m = marker.mask(box);
+    cv::drawContours(m, cs, -1, 255, cv::FILLED);
+  }
+  return marker;
+}
+
 }  // namespace
 
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
@@ -1200,6 +1360,15 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     fp.inside = cv::Mat1b::zeros(walls.size());
     cv::drawContours(fp.inside, std::vector<std::vector<cv::Point>>{fp.outline}, 0, 255, cv::FILLED);
   }
+  const YouAreHerePx marker = FindYouAreHere(e.hsv, fp.inside, int(opt.colour_saturation_min * 255), s);
+  // What hangs over the walls and hides them: the signs and the marker (with the 2-pixel rim
+  // the colour mask holds round a sign).
+  cv::Mat1b over_walls = signs.clone();
+  if (marker.found) {
+    cv::Mat1b rim;
+    cv::dilate(marker.mask, rim, cv::Mat(), cv::Point(-1, -1), 2);
+    over_walls |= rim;
+  }
 
   // Bridging, first along the drawing's axes: a gap shorter than the limit between two wall
   // pieces on one line (a door, a sign hung over the wall) is closed.
@@ -1218,23 +1387,41 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // threshold line) is a gap between them too.
     const cv::Mat1b solid_walls = walls & ~faint;
     cv::Mat1b st;
-    cv::transpose(signs, st);
-    auto bridge = [&](const cv::Mat1b& w, int run, cv::Mat1b* bh, cv::Mat1b* bv) {
+    cv::transpose(over_walls, st);
+    // A sign over a wall is at most as long as SignBlobs takes one, the marker's red 5 m.
+    const int max_sign = int(std::lround(std::max(1.5 * s, 0.011 * std::max(walls.cols, walls.rows)))) + 4;
+    auto bridge = [&](const cv::Mat1b& w, int run, bool under_signs, cv::Mat1b* bh, cv::Mat1b* bv) {
       cv::Mat1b h, v, vt, ht;
       cv::morphologyEx(w, h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
       cv::morphologyEx(w, v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
       // (The runs across the axis tell a wall's face from a wall's end; see BridgeAlongRows.)
       cv::transpose(h, ht);
-      *bh = BridgeAlongRows(h, signs, v, max_gap_px, max_total, run);
+      *bh = BridgeAlongRows(h, over_walls, v, max_gap_px, max_total, run);
       cv::transpose(v, vt);
-      cv::transpose(BridgeAlongRows(vt, st, ht, max_gap_px, max_total, run), *bv);
+      cv::Mat1b bvt = BridgeAlongRows(vt, st, ht, max_gap_px, max_total, run);
+      if (under_signs) {
+        // The walls passing beneath first, then those ending beneath up to a wall across: the
+        // vertical ones, the horizontal ones up to those, the vertical ones again up to
+        // these (two walls meeting beneath a sign set off the corner, each filled to the
+        // sign's middle, would miss each other).
+        const cv::Mat1b pass_h = RunsUnderSigns(h, over_walls, nullptr, max_sign);
+        const cv::Mat1b pass_vt = RunsUnderSigns(vt, st, nullptr, max_sign);
+        cv::Mat1b across_vt = (h | pass_h).t();
+        const cv::Mat1b end_vt = RunsUnderSigns(vt, st, &across_vt, max_sign);
+        const cv::Mat1b across_h = (vt | pass_vt | end_vt).t();
+        const cv::Mat1b end_h = RunsUnderSigns(h, over_walls, &across_h, max_sign);
+        across_vt = (h | pass_h | end_h).t();
+        *bh |= pass_h | end_h;
+        bvt |= pass_vt | RunsUnderSigns(vt, st, &across_vt, max_sign);
+      }
+      cv::transpose(bvt, *bv);
     };
     cv::Mat1b all_h, all_v;
-    bridge(walls, run_long, &all_h, &all_v);
+    bridge(walls, run_long, true, &all_h, &all_v);
     fp.bridges = (all_h | all_v) & ~walls;
     // Door candidates: the gaps (and faint strokes) between solid runs; the part of a gap
     // under a sign is told apart below.
-    bridge(solid_walls, run_short, &bridges_h, &bridges_v);
+    bridge(solid_walls, run_short, false, &bridges_h, &bridges_v);
     bridges_h &= ~solid_walls;
     bridges_v &= ~solid_walls;
   }
@@ -1634,7 +1821,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::imwrite(d + "/bridges.png", fp.bridges);
     cv::imwrite(d + "/cuts.png", fp.cuts);
     cv::imwrite(d + "/inside.png", fp.inside);
-    cv::imwrite(d + "/signs.png", signs);
+    cv::imwrite(d + "/signs.png", over_walls);
     cv::imwrite(d + "/hair.png", hair);
     cv::imwrite(d + "/dark.png", e.dark);
     cv::imwrite(d + "/gray.png", e.gray);
@@ -1675,38 +1862,54 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // A sign hung over the wall covers part of a gap, or all of it (then there is no
       // door): the door is the part of the gap that is not under a sign.
       const cv::Rect gap_box(ds(i, cv::CC_STAT_LEFT), ds(i, cv::CC_STAT_TOP), w, h);
-      const cv::Mat1b open = (dl(gap_box) == i) & ~signs(gap_box);
+      const cv::Mat1b open_all = (dl(gap_box) == i) & ~over_walls(gap_box);
       cv::Mat1b along;
-      cv::reduce(open, along, w >= h ? 0 : 1, cv::REDUCE_MAX);
-      const double len = cv::countNonZero(along);
-      const double width_m = len / s;
-      if (width_m < 0.55 || width_m > 1.7 || th > 0.7 * s || th > 0.6 * len) continue;
-      const cv::Moments mo = cv::moments(open, true);
-      if (mo.m00 <= 0) continue;
-      const cv::Point2d c(gap_box.x + mo.m10 / mo.m00, gap_box.y + mo.m01 / mo.m00);
-      const cv::Point2d n = w >= h ? cv::Point2d(0, 1) : cv::Point2d(1, 0);  // across the wall
-      int a = -1, b = -1;
-      // A door drawn with its leaf and swing arc closes a quarter-circle cell off the room
-      // (too small to be a space): look across it, up to a little more than the door's width.
-      for (double off = th / 2 + 2; off < th / 2 + std::max(0.4 * s, 1.2 * len) && (a == -1 || b == -1); off += 1) {
-        if (a == -1) a = space_at(c + n * off);
-        if (b == -1) b = space_at(c - n * off);
+      const bool horiz = w >= h;
+      cv::reduce(open_all, along, horiz ? 0 : 1, cv::REDUCE_MAX);
+      // A sign hung between two doors (a wall stub it hides) leaves a gap over both, one
+      // door each side of it.
+      const int n_along = int(along.total());
+      for (int a0 = 0; a0 < n_along;) {
+        if (!along(a0)) {
+          ++a0;
+          continue;
+        }
+        int a1 = a0;
+        while (a1 < n_along && along(a1)) ++a1;
+        const cv::Rect part = horiz ? cv::Rect(a0, 0, a1 - a0, h) : cv::Rect(0, a0, w, a1 - a0);
+        const cv::Mat1b open = open_all(part);
+        const cv::Point part_at = gap_box.tl() + part.tl();
+        a0 = a1;
+        const double len = part.width * horiz + part.height * !horiz;
+        const double width_m = len / s;
+        if (width_m < 0.55 || width_m > 1.7 || th > 0.7 * s || th > 0.6 * len) continue;
+        const cv::Moments mo = cv::moments(open, true);
+        if (mo.m00 <= 0) continue;
+        const cv::Point2d c(part_at.x + mo.m10 / mo.m00, part_at.y + mo.m01 / mo.m00);
+        const cv::Point2d n = horiz ? cv::Point2d(0, 1) : cv::Point2d(1, 0);  // across the wall
+        int a = -1, b = -1;
+        // A door drawn with its leaf and swing arc closes a quarter-circle cell off the room
+        // (too small to be a space): look across it, up to a little more than the door's width.
+        for (double off = th / 2 + 2; off < th / 2 + std::max(0.4 * s, 1.2 * len) && (a == -1 || b == -1); off += 1) {
+          if (a == -1) a = space_at(c + n * off);
+          if (b == -1) b = space_at(c - n * off);
+        }
+        FloorPlanPx::DoorPx d;
+        d.centre = c;
+        d.width_px = len;
+        if (a >= 0 && b >= 0 && a != b) {
+          d.space_a = a;
+          d.space_b = b;
+        } else if ((a >= 0 && b == -2) || (b >= 0 && a == -2)) {
+          const cv::Rect area = (cv::Rect(int(c.x - len / 2), int(c.y - len / 2), int(len), int(len))) & cv::Rect(0, 0, sl.cols, sl.rows);
+          if (cv::countNonZero(e.colour(area)) < 0.02 * area.area()) continue;  // a window
+          d.space_a = a >= 0 ? a : b;
+          d.exit = true;
+        } else {
+          continue;
+        }
+        fp.doors.push_back(d);
       }
-      FloorPlanPx::DoorPx d;
-      d.centre = c;
-      d.width_px = len;
-      if (a >= 0 && b >= 0 && a != b) {
-        d.space_a = a;
-        d.space_b = b;
-      } else if ((a >= 0 && b == -2) || (b >= 0 && a == -2)) {
-        const cv::Rect area = (cv::Rect(int(c.x - len / 2), int(c.y - len / 2), int(len), int(len))) & cv::Rect(0, 0, sl.cols, sl.rows);
-        if (cv::countNonZero(e.colour(area)) < 0.02 * area.area()) continue;  // a window
-        d.space_a = a >= 0 ? a : b;
-        d.exit = true;
-      } else {
-        continue;
-      }
-      fp.doors.push_back(d);
     }
     // One gap found twice (a bridge split it, or both its wall lines held a gap): doors
     // joining the same two spaces less than 1 m apart are one door, the wider one.
@@ -1727,92 +1930,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     fp.doors = std::move(kept);
   }
 
-  // You are here: a red blob that is not a square sign, nor part of one.
-  {
-    const cv::Mat3b& hsv = e.hsv;
-    // Red as the symbol stages take it (SignBlobs' hue classes, the colour mask's saturation):
-    // a narrower band lost a small marker's ring, blurred to an orange-red.
-    cv::Mat1b red, red2;
-    const int smin = int(opt.colour_saturation_min * 255);
-    cv::inRange(hsv, cv::Scalar(0, smin, 70), cv::Scalar(kRedHueEnd - 1, 255, 255), red);
-    cv::inRange(hsv, cv::Scalar(kRedHueStart, smin, 70), cv::Scalar(180, 255, 255), red2);
-    red |= red2;
-    red &= fp.inside;
-    cv::Mat1i rl, rs;
-    cv::Mat rc;
-    const int rn = cv::connectedComponentsWithStats(red, rl, rs, rc, 8, CV_32S);
-    struct Blob {
-      cv::Rect box;
-      double fill;
-      bool square_sign;
-      cv::Point centre;  // of the largest inscribed circle
-      double inscribed;  // its radius
-    };
-    std::vector<Blob> blobs;
-    for (int i = 1; i < rn; ++i) {
-      const int a = rs(i, cv::CC_STAT_AREA);
-      const int w = rs(i, cv::CC_STAT_WIDTH), h = rs(i, cv::CC_STAT_HEIGHT);
-      // (Up to 5 m: a marker drawn touching a sign is one blob with it.)
-      if (a < 0.04 * s * s || w > 5 * s || h > 5 * s) continue;
-      const cv::Rect box(rs(i, cv::CC_STAT_LEFT), rs(i, cv::CC_STAT_TOP), w, h);
-      cv::Mat1b m = rl(box) == i;
-      // A square sign's convex hull is its box, whatever its pictogram leaves of the red
-      // inside (telephone signs, 0.7-0.8 of their box red, were taken for the marker on a
-      // real plan); a disc's hull fills 0.785 of its box, a pin with its wedge less. (Not the
-      // sign's corners: signs printed with a white rim or round corners leave them pale.)
-      double hull_fill = 0;
-      {
-        std::vector<cv::Point> pts;
-        cv::findNonZero(m, pts);
-        std::vector<cv::Point> hull;
-        cv::convexHull(pts, hull);
-        hull_fill = (cv::contourArea(hull) + 0.5 * cv::arcLength(hull, true)) / (w * h);
-      }
-      const bool square_sign = w > 6 && h > 6 && hull_fill > 0.85;
-      {
-        // Fill the white centre dot (small and round; a pictogram is neither): the marker's
-        // centre is then the centre of the largest inscribed circle.
-        std::vector<std::vector<cv::Point>> cs;
-        std::vector<cv::Vec4i> hier;
-        cv::Mat1b tmp = m.clone();
-        cv::findContours(tmp, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
-        for (size_t c = 0; c < cs.size(); ++c) {
-          if (hier[c][3] < 0) continue;
-          const double ha = cv::contourArea(cs[c]), hp = cv::arcLength(cs[c], true);
-          if (ha < M_PI * 0.16 * s * s && hp > 0 && 4 * M_PI * ha / (hp * hp) > 0.6)
-            cv::drawContours(m, cs, int(c), 255, cv::FILLED);
-        }
-      }
-      // (Padded with paper: the transform takes what lies beyond the image for red.)
-      cv::Mat1b padded;
-      cv::copyMakeBorder(m, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-      cv::Mat1f mdt;
-      cv::distanceTransform(padded, mdt, cv::DIST_L2, 3);
-      cv::Point at;
-      double inscribed = 0;
-      cv::minMaxLoc(mdt, nullptr, &inscribed, nullptr, &at);
-      at -= cv::Point(1, 1);
-      // (The share of its box that is red: a disc 0.785, a pin less; a blob filling its box
-      // more than 0.82 is a solid patch, no marker.)
-      blobs.push_back({box, double(a) / (w * h), square_sign, box.tl() + at, inscribed});
-    }
-    double best = 0;
-    for (const Blob& b : blobs) {
-      if (b.square_sign || b.fill >= 0.82) continue;
-      // A ring or a flame inside a sign's red frame (a fire-alarm sign) is the sign's.
-      const cv::Point mid = b.box.tl() + cv::Point(b.box.width / 2, b.box.height / 2);
-      if (std::any_of(blobs.begin(), blobs.end(), [&](const Blob& o) { return o.square_sign && o.box.contains(mid); })) continue;
-      // The marker is a disc (a pin, a dot): the widest red, where the glyphs of its red
-      // label, as many pixels, are strokes (the largest blob was a word's letters).
-      const double score = b.inscribed;
-      if (score > best) {
-        best = score;
-        fp.you_are_here = true;
-        fp.you_are_here_px = cv::Point2d(b.centre);
-      }
-    }
-    if (!fp.you_are_here && report)
-      report->Add(Code::kPlanNoYouAreHere, Severity::kInfo, "symbols", "", "no you-are-here marker found");
+  // You are here (found above, before the bridging).
+  if (marker.found) {
+    fp.you_are_here = true;
+    fp.you_are_here_px = marker.centre;
+  } else if (report) {
+    report->Add(Code::kPlanNoYouAreHere, Severity::kInfo, "symbols", "", "no you-are-here marker found");
   }
   return fp;
 }

@@ -551,6 +551,52 @@ TEST(PlanStages, RedSignOnTheGreenRouteLineHidesAWallBesideADoor) {
   EXPECT_EQ(fp.spaces.size(), 3u) << "two rooms and the corridor";
 }
 
+TEST(PlanStages, ASignHidingACornerClosesTheDoorBesideIt) {
+  // 40 px/m. A room in the lower left corner of an L-shaped corridor; its door is in its top
+  // wall right beside the corner, and a sign hangs over the corner: the top wall ends at the
+  // door, the side wall starts below the sign. The side wall runs on beneath the sign to the
+  // top wall's line, and the top wall's end, prolonged across the door, meets it there: the
+  // room is not merged into the corridor.
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
+  cv::line(img, cv::Point(100, 350), cv::Point(545, 350), k, 5);   // the top wall, up to the 1 m door
+  cv::line(img, cv::Point(600, 350), cv::Point(600, 600), k, 5);   // the side wall
+  cv::rectangle(img, cv::Rect(584, 334, 32, 32), cv::Scalar(19, 6, 227), cv::FILLED);  // the sign
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  ASSERT_EQ(fp.spaces.size(), 2u) << "the room and the corridor";
+  int room = -1;
+  for (size_t i = 0; i < fp.spaces.size(); ++i)
+    if (cv::pointPolygonTest(fp.spaces[i].rings[0], cv::Point2f(350, 475), false) > 0) room = int(i);
+  ASSERT_GE(room, 0);
+  const cv::Rect b = cv::boundingRect(fp.spaces[size_t(room)].rings[0]);
+  EXPECT_LT(b.br().x, 610) << "the room ends at its side wall";
+  EXPECT_GT(b.y, 340) << "and at its top wall";
+}
+
+TEST(PlanStages, APartitionEndingBeneathASignDoesNotCutTheCorridor) {
+  // 40 px/m. A 1.5 m corridor; a partition meets its upper wall where a sign hangs, set off
+  // the wall's line towards the corridor. The partition runs on beneath the sign only up to
+  // the wall it meets (which passes beneath the sign): filled on to the sign's middle, it
+  // would stand out into the corridor, and its end, prolonged across, cut the corridor.
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
+  cv::line(img, cv::Point(100, 300), cv::Point(1100, 300), k, 5);
+  cv::line(img, cv::Point(100, 360), cv::Point(1100, 360), k, 5);
+  cv::line(img, cv::Point(400, 100), cv::Point(400, 300), k, 5);
+  cv::line(img, cv::Point(800, 100), cv::Point(800, 300), k, 5);
+  cv::rectangle(img, cv::Rect(780, 298, 40, 40), cv::Scalar(19, 6, 227), cv::FILLED);  // the sign
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  EXPECT_EQ(fp.spaces.size(), 5u) << "three rooms above, the corridor, the room below";
+  int whole = 0;
+  for (const auto& sp : fp.spaces) {
+    const cv::Rect b = cv::boundingRect(sp.rings[0]);
+    whole += b.y > 290 && b.br().y < 370 && b.width > 900;
+  }
+  EXPECT_EQ(whole, 1) << "the corridor is one space from end to end";
+}
+
 TEST(PlanStages, DoorLeafOpenIntoTheCorridorDoesNotCutIt) {
   // A door in the corridor wall drawn with its leaf open into the 1.5 m corridor: the leaf's
   // free end points across the corridor at the opposite wall. Prolonged like a wall end it
