@@ -451,6 +451,18 @@ cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Mat3b& hsv, int min_satur
       std::vector<std::vector<cv::Point>> cs;
       cv::findContours(sealed, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
       cv::drawContours(filled, cs, -1, 255, cv::FILLED);
+      // A pictogram wide open to the rim (a hose reel's disc) leaves a ring the sealing does
+      // not close, and the opening then broke it in pieces (seed 50): a sign-sized piece
+      // whose convex hull fills its box is a sign, hull and all.
+      for (const auto& c : cs) {
+        const cv::Rect b = cv::boundingRect(c);
+        if (std::max(b.width, b.height) > max_side + 4 || std::min(b.width, b.height) < 0.25 * s ||
+            std::max(b.width, b.height) > 1.6 * std::min(b.width, b.height))
+          continue;
+        std::vector<cv::Point> hull;
+        cv::convexHull(c, hull);
+        if (cv::contourArea(hull) >= 0.8 * b.area()) cv::fillConvexPoly(filled, hull, 255);
+      }
       cv::morphologyEx(filled, filled, cv::MORPH_OPEN, kernel);
     }
     cv::Mat1i l, st;
@@ -562,6 +574,29 @@ cv::Mat1b RunsUnderSigns(const cv::Mat1b& runs, const cv::Mat1b& hidden, const c
         const int last = p != to ? p : mid;  // the wall met, or the middle
         for (int q = from; q != last + dir; q += dir) o[q] = 255;
       }
+      x = end;
+    }
+  }
+  return out;
+}
+
+// The spans of `hidden` along a row that hold a pixel of `fill`, all of them: the line of a
+// wall filled in beneath a sign, across the sign.
+cv::Mat1b AcrossSigns(const cv::Mat1b& fill, const cv::Mat1b& hidden) {
+  cv::Mat1b out = cv::Mat1b::zeros(fill.size());
+  for (int y = 0; y < fill.rows; ++y) {
+    const uchar* f = fill.ptr<uchar>(y);
+    const uchar* h = hidden.ptr<uchar>(y);
+    uchar* o = out.ptr<uchar>(y);
+    for (int x = 0; x < fill.cols;) {
+      if (!h[x]) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      bool any = false;
+      for (; end < fill.cols && h[end]; ++end) any = any || f[end];
+      if (any) std::fill(o + x, o + end, uchar(255));
       x = end;
     }
   }
@@ -1401,18 +1436,22 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       cv::Mat1b bvt = BridgeAlongRows(vt, st, ht, max_gap_px, max_total, run);
       if (under_signs) {
         // The walls passing beneath first, then those ending beneath up to a wall across: the
-        // vertical ones, the horizontal ones up to those, the vertical ones again up to
-        // these (two walls meeting beneath a sign set off the corner, each filled to the
-        // sign's middle, would miss each other).
+        // vertical ones, the horizontal ones up to those; the vertical ones again, up to the
+        // lines of these across the sign, and the horizontal ones up to them (two walls
+        // meeting at a corner a sign hides off its middle, each filled to the middle, missed
+        // each other).
         const cv::Mat1b pass_h = RunsUnderSigns(h, over_walls, nullptr, max_sign);
         const cv::Mat1b pass_vt = RunsUnderSigns(vt, st, nullptr, max_sign);
-        cv::Mat1b across_vt = (h | pass_h).t();
-        const cv::Mat1b end_vt = RunsUnderSigns(vt, st, &across_vt, max_sign);
-        const cv::Mat1b across_h = (vt | pass_vt | end_vt).t();
-        const cv::Mat1b end_h = RunsUnderSigns(h, over_walls, &across_h, max_sign);
-        across_vt = (h | pass_h | end_h).t();
-        *bh |= pass_h | end_h;
-        bvt |= pass_vt | RunsUnderSigns(vt, st, &across_vt, max_sign);
+        const cv::Mat1b pass_v = pass_vt.t();
+        cv::Mat1b across = (h | pass_h).t();
+        const cv::Mat1b end_v = cv::Mat1b(RunsUnderSigns(vt, st, &across, max_sign).t());
+        across = v | pass_v | end_v;
+        const cv::Mat1b end_h = RunsUnderSigns(h, over_walls, &across, max_sign);
+        across = (h | pass_h | AcrossSigns(end_h, over_walls)).t();
+        const cv::Mat1b end_vt = RunsUnderSigns(vt, st, &across, max_sign);
+        across = v | pass_v | end_vt.t();
+        *bh |= pass_h | RunsUnderSigns(h, over_walls, &across, max_sign);
+        bvt |= pass_vt | end_vt;
       }
       cv::transpose(bvt, *bv);
     };
@@ -1476,6 +1515,11 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         if (count != 1) { junction = count > 1; break; }
       }
       if (steps < 3 || (junction && steps < 0.8 * ext_px)) continue;
+      // A piece shorter than that, ending both ways (a speck: the blurred rim of a sign taken
+      // for ink, joined to the walls through the sign), is no wall to prolong; across a
+      // corridor narrower than a door gap its ends cut it (seed 24). The walls beside it
+      // reach it where it is one.
+      if (!junction && steps < back) continue;
       cv::Point2d d(x - p.x, y - p.y);
       d /= std::hypot(d.x, d.y);
       // A stub hanging off a wall within a door's width is a door leaf drawn open (or a wall

@@ -574,6 +574,37 @@ TEST(PlanStages, ASignHidingACornerClosesTheDoorBesideIt) {
   EXPECT_GT(b.y, 340) << "and at its top wall";
 }
 
+TEST(PlanStages, ASignWhosePictogramOpensToItsRimHidesTheCorner) {
+  // As above, but the sign's pictogram is a white disc that opens wide to the sign's rim (a
+  // hose reel): its red is a ring open on one side, which no sealing closes. The sign is
+  // still known as a sign, and the corner beneath it closed.
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0), white(250, 250, 250);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
+  cv::line(img, cv::Point(100, 350), cv::Point(545, 350), k, 5);
+  cv::line(img, cv::Point(600, 350), cv::Point(600, 600), k, 5);
+  cv::rectangle(img, cv::Rect(580, 330, 40, 40), cv::Scalar(19, 6, 227), cv::FILLED);
+  cv::circle(img, cv::Point(600, 350), 14, white, cv::FILLED);
+  cv::rectangle(img, cv::Rect(600, 345, 21, 11), white, cv::FILLED);  // open to the right rim
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  EXPECT_EQ(fp.spaces.size(), 2u) << "the room and the corridor";
+}
+
+TEST(PlanStages, TwoWallsMeetingBeneathASignSetOffTheCornerAreJoined) {
+  // 40 px/m. A room in the upper left corner; its side and bottom walls both end beneath a
+  // sign hung up and left of their corner. Each wall, filled on to the sign's middle, stops
+  // short of the other's line; the side wall runs on to the bottom wall's line across the
+  // sign, and the bottom wall to the side wall: the room is closed off the corridor round it.
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
+  cv::line(img, cv::Point(600, 100), cv::Point(600, 350), k, 5);  // the side wall
+  cv::line(img, cv::Point(100, 350), cv::Point(600, 350), k, 5);  // the bottom wall
+  cv::rectangle(img, cv::Rect(568, 318, 40, 40), cv::Scalar(19, 6, 227), cv::FILLED);  // the sign
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  EXPECT_EQ(fp.spaces.size(), 2u) << "the room and the corridor";
+}
+
 TEST(PlanStages, APartitionEndingBeneathASignDoesNotCutTheCorridor) {
   // 40 px/m. A 1.5 m corridor; a partition meets its upper wall where a sign hangs, set off
   // the wall's line towards the corridor. The partition runs on beneath the sign only up to
@@ -979,6 +1010,20 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
     EXPECT_GT(e.spaces.recall, min_recall) << seed;
     EXPECT_LT(e.boundary_rms_m, 0.4) << seed;
   }
+}
+
+TEST(PlanPipeline, SpecksUnderTheSignsDoNotCutTheCorridors) {
+  // Seed 32 (cad): the blurred rim of a sign hung on a corridor wall leaves specks of ink
+  // joined to the walls through the sign; prolonged across the corridor, their ends cut it
+  // into pieces (precision 0.77 before they were left alone, 0.88 after).
+  samples::WorldOptions wo;
+  wo.seed = 32;
+  Report report;
+  const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
+  ASSERT_TRUE(g.result.georeferenced);
+  const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
+  EXPECT_GT(e.spaces.precision, 0.82);
+  EXPECT_GT(e.spaces.recall, 0.9);
 }
 
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
