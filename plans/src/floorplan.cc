@@ -534,6 +534,24 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const c
   return out;
 }
 
+// Calls f(y, x0, x1) for every span [x0, x1) of set pixels along each row of `mask`.
+template <class F>
+void RowSpans(const cv::Mat1b& mask, F&& f) {
+  for (int y = 0; y < mask.rows; ++y) {
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < mask.cols;) {
+      if (!m[x]) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end < mask.cols && m[end]) ++end;
+      f(y, x, end);
+      x = end;
+    }
+  }
+}
+
 // A wall that runs into a sign (or the marker) hung over it runs on beneath it, along its
 // rows: the corner a sign hides, where a door's frame meets the wall, is closed on the wall's
 // line (a door beside a hidden corner was open on generated plans: the skeleton end prolonged
@@ -546,37 +564,27 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const c
 // prolonged across a corridor cut it).
 cv::Mat1b RunsUnderSigns(const cv::Mat1b& runs, const cv::Mat1b& hidden, const cv::Mat1b* stop, int max_span) {
   cv::Mat1b out = cv::Mat1b::zeros(runs.size());
-  for (int y = 0; y < runs.rows; ++y) {
+  RowSpans(hidden, [&](int y, int x0, int x1) {
+    if (x1 - x0 > max_span) return;
     const uchar* r = runs.ptr<uchar>(y);
-    const uchar* h = hidden.ptr<uchar>(y);
-    const uchar* st = stop ? stop->ptr<uchar>(y) : nullptr;
-    uchar* o = out.ptr<uchar>(y);
-    auto run_near = [&](int x0, int dir) {
+    auto run_near = [&](int from, int dir) {
       for (int k = 0; k < 3; ++k)
-        if (const int x = x0 + dir * k; x >= 0 && x < runs.cols && r[x]) return true;
+        if (const int x = from + dir * k; x >= 0 && x < runs.cols && r[x]) return true;
       return false;
     };
-    for (int x = 0; x < runs.cols;) {
-      if (!h[x]) {
-        ++x;
-        continue;
-      }
-      int end = x;
-      while (end < runs.cols && h[end]) ++end;
-      const bool before = run_near(x - 1, -1), after = run_near(end, 1);
-      if (end - x > max_span || before == after) {
-        if (!st && before && after && end - x <= max_span) std::fill(o + x, o + end, uchar(255));
-      } else if (st) {
-        const int dir = before ? 1 : -1, from = before ? x : end - 1, to = before ? end : x - 1;
-        const int mid = (x + end) / 2 + 2 * dir;
-        int p = from;
-        while (p != to && !st[p]) p += dir;
-        const int last = p != to ? p : mid;  // the wall met, or the middle
-        for (int q = from; q != last + dir; q += dir) o[q] = 255;
-      }
-      x = end;
+    const bool before = run_near(x0 - 1, -1), after = run_near(x1, 1);
+    uchar* o = out.ptr<uchar>(y);
+    if (!stop) {
+      if (before && after) std::fill(o + x0, o + x1, uchar(255));
+    } else if (before != after) {
+      const uchar* st = stop->ptr<uchar>(y);
+      const int dir = before ? 1 : -1, from = before ? x0 : x1 - 1, to = before ? x1 : x0 - 1;
+      int p = from;
+      while (p != to && !st[p]) p += dir;
+      const int last = p != to ? p : (x0 + x1) / 2 + 2 * dir;  // the wall met, or the middle
+      for (int q = from; q != last + dir; q += dir) o[q] = 255;
     }
-  }
+  });
   return out;
 }
 
@@ -584,22 +592,11 @@ cv::Mat1b RunsUnderSigns(const cv::Mat1b& runs, const cv::Mat1b& hidden, const c
 // wall filled in beneath a sign, across the sign.
 cv::Mat1b AcrossSigns(const cv::Mat1b& fill, const cv::Mat1b& hidden) {
   cv::Mat1b out = cv::Mat1b::zeros(fill.size());
-  for (int y = 0; y < fill.rows; ++y) {
+  RowSpans(hidden, [&](int y, int x0, int x1) {
     const uchar* f = fill.ptr<uchar>(y);
-    const uchar* h = hidden.ptr<uchar>(y);
-    uchar* o = out.ptr<uchar>(y);
-    for (int x = 0; x < fill.cols;) {
-      if (!h[x]) {
-        ++x;
-        continue;
-      }
-      int end = x;
-      bool any = false;
-      for (; end < fill.cols && h[end]; ++end) any = any || f[end];
-      if (any) std::fill(o + x, o + end, uchar(255));
-      x = end;
-    }
-  }
+    if (std::any_of(f + x0, f + x1, [](uchar v) { return v != 0; }))
+      std::fill(out.ptr<uchar>(y) + x0, out.ptr<uchar>(y) + x1, uchar(255));
+  });
   return out;
 }
 
@@ -1912,23 +1909,16 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       cv::reduce(open_all, along, horiz ? 0 : 1, cv::REDUCE_MAX);
       // A sign hung between two doors (a wall stub it hides) leaves a gap over both, one
       // door each side of it.
-      const int n_along = int(along.total());
-      for (int a0 = 0; a0 < n_along;) {
-        if (!along(a0)) {
-          ++a0;
-          continue;
-        }
-        int a1 = a0;
-        while (a1 < n_along && along(a1)) ++a1;
+      if (!horiz) along = along.t();
+      RowSpans(along, [&](int, int a0, int a1) {
         const cv::Rect part = horiz ? cv::Rect(a0, 0, a1 - a0, h) : cv::Rect(0, a0, w, a1 - a0);
         const cv::Mat1b open = open_all(part);
         const cv::Point part_at = gap_box.tl() + part.tl();
-        a0 = a1;
-        const double len = part.width * horiz + part.height * !horiz;
+        const double len = a1 - a0;
         const double width_m = len / s;
-        if (width_m < 0.55 || width_m > 1.7 || th > 0.7 * s || th > 0.6 * len) continue;
+        if (width_m < 0.55 || width_m > 1.7 || th > 0.7 * s || th > 0.6 * len) return;
         const cv::Moments mo = cv::moments(open, true);
-        if (mo.m00 <= 0) continue;
+        if (mo.m00 <= 0) return;
         const cv::Point2d c(part_at.x + mo.m10 / mo.m00, part_at.y + mo.m01 / mo.m00);
         const cv::Point2d n = horiz ? cv::Point2d(0, 1) : cv::Point2d(1, 0);  // across the wall
         int a = -1, b = -1;
@@ -1946,14 +1936,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
           d.space_b = b;
         } else if ((a >= 0 && b == -2) || (b >= 0 && a == -2)) {
           const cv::Rect area = (cv::Rect(int(c.x - len / 2), int(c.y - len / 2), int(len), int(len))) & cv::Rect(0, 0, sl.cols, sl.rows);
-          if (cv::countNonZero(e.colour(area)) < 0.02 * area.area()) continue;  // a window
+          if (cv::countNonZero(e.colour(area)) < 0.02 * area.area()) return;  // a window
           d.space_a = a >= 0 ? a : b;
           d.exit = true;
         } else {
-          continue;
+          return;
         }
         fp.doors.push_back(d);
-      }
+      });
     }
     // One gap found twice (a bridge split it, or both its wall lines held a gap): doors
     // joining the same two spaces less than 1 m apart are one door, the wider one.
