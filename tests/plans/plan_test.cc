@@ -551,18 +551,26 @@ TEST(PlanStages, RedSignOnTheGreenRouteLineHidesAWallBesideADoor) {
   EXPECT_EQ(fp.spaces.size(), 3u) << "two rooms and the corridor";
 }
 
+// A 1200 x 700 px sheet with a building's 14 px outline, 25 x 12.5 m at 40 px/m, and the
+// red of the signs hung over its walls.
+cv::Mat3b Building40() {
+  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), cv::Scalar(0, 0, 0), 14);
+  return img;
+}
+const cv::Scalar kSignRed(19, 6, 227);
+
 TEST(PlanStages, ASignHidingACornerClosesTheDoorBesideIt) {
   // 40 px/m. A room in the lower left corner of an L-shaped corridor; its door is in its top
   // wall right beside the corner, and a sign hangs over the corner: the top wall ends at the
   // door, the side wall starts below the sign. The side wall runs on beneath the sign to the
   // top wall's line, and the top wall's end, prolonged across the door, meets it there: the
   // room is not merged into the corridor.
-  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  cv::Mat3b img = Building40();
   const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
   cv::line(img, cv::Point(100, 350), cv::Point(545, 350), k, 5);   // the top wall, up to the 1 m door
   cv::line(img, cv::Point(600, 350), cv::Point(600, 600), k, 5);   // the side wall
-  cv::rectangle(img, cv::Rect(584, 334, 32, 32), cv::Scalar(19, 6, 227), cv::FILLED);  // the sign
+  cv::rectangle(img, cv::Rect(584, 334, 32, 32), kSignRed, cv::FILLED);  // the sign
   const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   ASSERT_EQ(fp.spaces.size(), 2u) << "the room and the corridor";
   int room = -1;
@@ -578,12 +586,11 @@ TEST(PlanStages, ASignWhosePictogramOpensToItsRimHidesTheCorner) {
   // As above, but the sign's pictogram is a white disc that opens wide to the sign's rim (a
   // hose reel): its red is a ring open on one side, which no sealing closes. The sign is
   // still known as a sign, and the corner beneath it closed.
-  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  cv::Mat3b img = Building40();
   const cv::Scalar k(0, 0, 0), white(250, 250, 250);
-  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
   cv::line(img, cv::Point(100, 350), cv::Point(545, 350), k, 5);
   cv::line(img, cv::Point(600, 350), cv::Point(600, 600), k, 5);
-  cv::rectangle(img, cv::Rect(580, 330, 40, 40), cv::Scalar(19, 6, 227), cv::FILLED);
+  cv::rectangle(img, cv::Rect(580, 330, 40, 40), kSignRed, cv::FILLED);
   cv::circle(img, cv::Point(600, 350), 14, white, cv::FILLED);
   cv::rectangle(img, cv::Rect(600, 345, 21, 11), white, cv::FILLED);  // open to the right rim
   const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
@@ -595,12 +602,11 @@ TEST(PlanStages, TwoWallsMeetingBeneathASignSetOffTheCornerAreJoined) {
   // sign hung up and left of their corner. Each wall, filled on to the sign's middle, stops
   // short of the other's line; the side wall runs on to the bottom wall's line across the
   // sign, and the bottom wall to the side wall: the room is closed off the corridor round it.
-  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  cv::Mat3b img = Building40();
   const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
   cv::line(img, cv::Point(600, 100), cv::Point(600, 350), k, 5);  // the side wall
   cv::line(img, cv::Point(100, 350), cv::Point(600, 350), k, 5);  // the bottom wall
-  cv::rectangle(img, cv::Rect(568, 318, 40, 40), cv::Scalar(19, 6, 227), cv::FILLED);  // the sign
+  cv::rectangle(img, cv::Rect(568, 318, 40, 40), kSignRed, cv::FILLED);  // the sign
   const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   EXPECT_EQ(fp.spaces.size(), 2u) << "the room and the corridor";
 }
@@ -610,14 +616,13 @@ TEST(PlanStages, APartitionEndingBeneathASignDoesNotCutTheCorridor) {
   // the wall's line towards the corridor. The partition runs on beneath the sign only up to
   // the wall it meets (which passes beneath the sign): filled on to the sign's middle, it
   // would stand out into the corridor, and its end, prolonged across, cut the corridor.
-  cv::Mat3b img(700, 1200, cv::Vec3b(250, 250, 250));
+  cv::Mat3b img = Building40();
   const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), k, 14);
   cv::line(img, cv::Point(100, 300), cv::Point(1100, 300), k, 5);
   cv::line(img, cv::Point(100, 360), cv::Point(1100, 360), k, 5);
   cv::line(img, cv::Point(400, 100), cv::Point(400, 300), k, 5);
   cv::line(img, cv::Point(800, 100), cv::Point(800, 300), k, 5);
-  cv::rectangle(img, cv::Rect(780, 298, 40, 40), cv::Scalar(19, 6, 227), cv::FILLED);  // the sign
+  cv::rectangle(img, cv::Rect(780, 298, 40, 40), kSignRed, cv::FILLED);  // the sign
   const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   EXPECT_EQ(fp.spaces.size(), 5u) << "three rooms above, the corridor, the room below";
   int whole = 0;
