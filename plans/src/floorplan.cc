@@ -1437,18 +1437,22 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         // lines of these across the sign, and the horizontal ones up to them (two walls
         // meeting at a corner a sign hides off its middle, each filled to the middle, missed
         // each other).
-        const cv::Mat1b pass_h = RunsUnderSigns(h, over_walls, nullptr, max_sign);
-        const cv::Mat1b pass_vt = RunsUnderSigns(vt, st, nullptr, max_sign);
+        // (On the plan's box: the signs that matter hang there.)
+        const cv::Rect r = Padded(pr.box, 4, w.size()), rt(r.y, r.x, r.height, r.width);
+        const cv::Mat1b hr = h(r), vr = v(r), vtr = vt(rt), ow = over_walls(r), owt = st(rt);
+        const cv::Mat1b pass_h = RunsUnderSigns(hr, ow, nullptr, max_sign);
+        const cv::Mat1b pass_vt = RunsUnderSigns(vtr, owt, nullptr, max_sign);
         const cv::Mat1b pass_v = pass_vt.t();
-        cv::Mat1b across = (h | pass_h).t();
-        const cv::Mat1b end_v = cv::Mat1b(RunsUnderSigns(vt, st, &across, max_sign).t());
-        across = v | pass_v | end_v;
-        const cv::Mat1b end_h = RunsUnderSigns(h, over_walls, &across, max_sign);
-        across = (h | pass_h | AcrossSigns(end_h, over_walls)).t();
-        const cv::Mat1b end_vt = RunsUnderSigns(vt, st, &across, max_sign);
-        across = v | pass_v | end_vt.t();
-        *bh |= pass_h | RunsUnderSigns(h, over_walls, &across, max_sign);
-        bvt |= pass_vt | end_vt;
+        cv::Mat1b across = (hr | pass_h).t();
+        const cv::Mat1b end_v = cv::Mat1b(RunsUnderSigns(vtr, owt, &across, max_sign).t());
+        across = vr | pass_v | end_v;
+        const cv::Mat1b end_h = RunsUnderSigns(hr, ow, &across, max_sign);
+        across = (hr | pass_h | AcrossSigns(end_h, ow)).t();
+        const cv::Mat1b end_vt = RunsUnderSigns(vtr, owt, &across, max_sign);
+        across = vr | pass_v | end_vt.t();
+        cv::Mat1b bh_r = (*bh)(r), bvt_r = bvt(rt);
+        bh_r |= pass_h | RunsUnderSigns(hr, ow, &across, max_sign);
+        bvt_r |= pass_vt | end_vt;
       }
       cv::transpose(bvt, *bv);
     };
