@@ -1420,7 +1420,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     const cv::Mat1b solid_walls = walls & ~faint;
     cv::Mat1b st;
     cv::transpose(over_walls, st);
-    // A sign over a wall is at most as long as SignBlobs takes one, the marker's red 5 m.
+    // A sign over a wall is at most as long as SignBlobs takes one; a longer span of the
+    // marker's red (up to 5 m where it touches a sign) is not looked beneath.
     const int max_sign = int(std::lround(std::max(1.5 * s, 0.011 * std::max(walls.cols, walls.rows)))) + 4;
     auto bridge = [&](const cv::Mat1b& w, int run, bool under_signs, cv::Mat1b* bh, cv::Mat1b* bv) {
       cv::Mat1b h, v, vt, ht;
