@@ -8,10 +8,42 @@
 #include <sstream>
 #include <tuple>
 
+#include "indoorkit/navmodel/io.h"
 #include "stages.h"
 #include "text_reader.h"
 
 namespace indoorkit::plans {
+
+namespace {
+
+// The bar's length from edge to edge where its grey crosses halfway between the paper beside
+// its ends and its ink, on the rows of its middle: the ink mask's box reaches past a blurred
+// edge (the generated bars measured 1.9 % long, 39 of 40 of them long). The box's width where
+// that is not found, or is far off it.
+double EdgeToEdge(const cv::Mat1b& gray, const cv::Rect& box) {
+  std::vector<double> widths;
+  const int pad = 6;
+  if (box.x - pad < 0 || box.br().x + pad > gray.cols) return box.width;
+  for (int y = box.y + box.height / 5; y < box.br().y - box.height / 5; ++y) {
+    const uchar* g = gray.ptr<uchar>(y);
+    const double paper = 0.5 * (std::max(g[box.x - pad], g[box.x - pad + 1]) + std::max(g[box.br().x + pad - 1], g[box.br().x + pad - 2]));
+    const double ink = *std::min_element(g + box.x, g + box.br().x);
+    if (paper - ink < 40) continue;
+    const double half = 0.5 * (paper + ink);
+    double left = -1, right = -1;
+    for (int x = box.x - pad + 1; x < box.x + pad && left < 0; ++x)
+      if (g[x] <= half) left = x - (half - g[x]) / std::max(1.0, double(g[x - 1]) - g[x]);
+    for (int x = box.br().x + pad - 2; x > box.br().x - 1 - pad && right < 0; --x)
+      if (g[x] <= half) right = x + (half - g[x]) / std::max(1.0, double(g[x + 1]) - g[x]);
+    if (left >= 0 && right > left) widths.push_back(right - left);
+  }
+  if (widths.empty()) return box.width;
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  const double w = widths[widths.size() / 2];
+  return std::abs(w - box.width) <= std::max(3.0, 0.03 * box.width) ? w : box.width;
+}
+
+}  // namespace
 
 ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
   ScaleBar result;
@@ -143,12 +175,13 @@ ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
       if (end.area() > 0) metres = metres_in(reader.Read(e.gray, Tight(end), 44.0));
     }
     if (metres >= 1 && metres <= 200) {
-      result.px_per_m = bar.box.width / metres;
+      const double length_px = EdgeToEdge(e.gray, bar.box);
+      result.px_per_m = length_px / metres;
       result.box = strip | bar.box;
       result.in_region = bar.in_region;
       if (report) {
         std::ostringstream os;
-        os << "scale bar of " << metres << " m, " << bar.box.width << " px: " << result.px_per_m << " px/m";
+        os << "scale bar of " << metres << " m, " << FormatFixed(length_px, 1) << " px: " << result.px_per_m << " px/m";
         if (bar.in_region) os << " (drawn against the plan: taken out of its region)";
         report->Add(Code::kPlanScaleBar, Severity::kInfo, "scale", "", os.str());
       }

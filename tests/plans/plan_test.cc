@@ -744,6 +744,25 @@ TEST(PlanStages, ScaleBarWithAnOpenSegmentIsMeasuredToItsEnd) {
   EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 12.0, 0.3);
 }
 
+TEST(PlanStages, ABlurredScaleBarIsMeasuredFromEdgeToEdge) {
+  // A 10 m bar of 240 px (24 px/m), photographed: blurred over some 2 px, as a camera leaves
+  // it. The ink mask reaches past the blurred ends (the bar read 2 % long, 245 px); its length
+  // is taken where its grey crosses halfway between paper and ink.
+  cv::Mat3b img = TwoRoomSheet();
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(200, 1200, 120, 12), k, cv::FILLED);
+  cv::rectangle(img, cv::Rect(320, 1200, 120, 12), k, 2);
+  cv::putText(img, "0", cv::Point(192, 1180), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  cv::putText(img, "10 m", cv::Point(420, 1180), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  cv::Mat3f f;
+  img.convertTo(f, CV_32FC3);
+  const cv::Mat3b photo = Photographed(f, 1.6, 2.0, 7);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(photo, opt);
+  Report r;
+  EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 24.0, 0.12);
+}
+
 TEST(PlanStages, ScaleBarDrawnAgainstThePlanIsTakenOutOfItsRegion) {
   // The bar and its labels some 40 px below the outer wall: the region (closed over gaps of
   // about a metre) takes them in. The bar is still found, and the region found again without
