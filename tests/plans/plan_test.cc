@@ -729,15 +729,22 @@ cv::Mat3b TwoRoomSheet() {
   return img;
 }
 
+// "0 ---- 10 m" at (x, y): a filled segment and an open one, each `half` px long and `h` px
+// high (the open one outlined in `open` at `thickness`), the labels `dy` px above it.
+void DrawScaleBar(cv::Mat3b& img, int x, int y, int half, int h, const cv::Scalar& open, int thickness, int dy,
+                  double font) {
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(x, y, half, h), k, cv::FILLED);
+  cv::rectangle(img, cv::Rect(x + half, y, half, h), open, thickness);
+  cv::putText(img, "0", cv::Point(x - 8, y - dy), cv::FONT_HERSHEY_SIMPLEX, font, k, 2, cv::LINE_AA);
+  cv::putText(img, "10 m", cv::Point(x + 2 * half - 20, y - dy), cv::FONT_HERSHEY_SIMPLEX, font, k, 2, cv::LINE_AA);
+}
+
 TEST(PlanStages, ScaleBarWithAnOpenSegmentIsMeasuredToItsEnd) {
   // "0 ---- 10 m": a filled segment and an open one drawn only in a light outline (as small
   // drawings leave it). The bar is the two together: 120 px for 10 m.
   cv::Mat3b img = TwoRoomSheet();
-  const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(200, 1200, 60, 8), k, cv::FILLED);
-  cv::rectangle(img, cv::Rect(260, 1200, 60, 8), cv::Scalar(120, 120, 120), 1);
-  cv::putText(img, "0", cv::Point(192, 1185), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
-  cv::putText(img, "10 m", cv::Point(300, 1185), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  DrawScaleBar(img, 200, 1200, 60, 8, cv::Scalar(120, 120, 120), 1, 15, 0.8);
   ExtractOptions opt;
   const plans::Enhanced en = plans::Enhance(img, opt);
   Report r;
@@ -749,11 +756,7 @@ TEST(PlanStages, ABlurredScaleBarIsMeasuredFromEdgeToEdge) {
   // it. The ink mask reaches past the blurred ends (the bar read 2 % long, 245 px); its length
   // is taken where its grey crosses halfway between paper and ink.
   cv::Mat3b img = TwoRoomSheet();
-  const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(200, 1200, 120, 12), k, cv::FILLED);
-  cv::rectangle(img, cv::Rect(320, 1200, 120, 12), k, 2);
-  cv::putText(img, "0", cv::Point(192, 1180), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
-  cv::putText(img, "10 m", cv::Point(420, 1180), cv::FONT_HERSHEY_SIMPLEX, 1.0, k, 2, cv::LINE_AA);
+  DrawScaleBar(img, 200, 1200, 120, 12, cv::Scalar(0, 0, 0), 2, 20, 1.0);
   cv::Mat3f f;
   img.convertTo(f, CV_32FC3);
   const cv::Mat3b photo = Photographed(f, 1.6, 2.0, 7);
@@ -768,11 +771,7 @@ TEST(PlanStages, ScaleBarDrawnAgainstThePlanIsTakenOutOfItsRegion) {
   // about a metre) takes them in. The bar is still found, and the region found again without
   // it ends at the wall.
   cv::Mat3b img = TwoRoomSheet();
-  const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(320, 1040, 120, 9), k, cv::FILLED);
-  cv::rectangle(img, cv::Rect(440, 1040, 120, 9), k, 2);
-  cv::putText(img, "0", cv::Point(312, 1032), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
-  cv::putText(img, "10 m", cv::Point(540, 1032), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  DrawScaleBar(img, 320, 1040, 120, 9, cv::Scalar(0, 0, 0), 2, 8, 0.8);
   ExtractOptions opt;
   const plans::Enhanced en = plans::Enhance(img, opt);
   const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
