@@ -989,17 +989,9 @@ cv::Mat1b WallsRunningOn(const cv::Mat1b& walls, const cv::Rect& box, int ext) {
 // column (LongRuns).
 cv::Mat1b RowRuns(const cv::Mat1b& mask, int len) {
   cv::Mat1b out = cv::Mat1b::zeros(mask.size());
-  for (int y = 0; y < mask.rows; ++y)
-    for (int x = 0; x < mask.cols;) {
-      if (!mask(y, x)) {
-        ++x;
-        continue;
-      }
-      int e = x;
-      while (e < mask.cols && mask(y, e)) ++e;
-      if (e - x >= len) out.row(y).colRange(x, e).setTo(255);
-      x = e;
-    }
+  RowSpans(mask, [&](int y, int x0, int x1) {
+    if (x1 - x0 >= len) out.row(y).colRange(x0, x1).setTo(255);
+  });
   return out;
 }
 
@@ -1035,7 +1027,8 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
   core0 = std::max(0, core0), core1 = std::min(n, core1);
   if (core1 - core0 < 5 * min_px || across < 3) return out;
   auto at = [&](int j, int k) { return axis == 0 ? dark(j, k) : dark(k, j); };
-  auto off = [&](int j, int k) { return (axis == 0 ? hidden(j, k) : hidden(k, j)) != 0; };
+  auto mark = [&](int j, int k) { return axis == 0 ? hidden(j, k) : hidden(k, j); };
+  auto off = [&](int j, int k) { return mark(j, k) != 0; };
   const size_t nn = size_t(n);
   std::vector<double> p(nn), q(nn), cum(nn + 1, 0.0);
   for (int k = 0; k < n; ++k) {
@@ -1147,7 +1140,7 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
   };
   auto hidden_at = [&](int k) {
     int covered = 0;
-    for (int j = 0; j < across; ++j) covered += (axis == 0 ? hidden(j, k) : hidden(k, j)) == kColourHidden;
+    for (int j = 0; j < across; ++j) covered += mark(j, k) == kColourHidden;
     return covered >= 0.3 * across;
   };
   std::vector<int> pos;
@@ -1740,9 +1733,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       joined = true;
     }
     if (joined) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
-    // A staircase run into a larger space (its door to the corridor not closed: under the
-    // you-are-here marker, as often as not; more of the region outside the flights' reach
-    // than in it) takes its treads back: the corridor is not to take the staircase's shape.
+    // A staircase run into a larger space (its door to the corridor not closed: beside a
+    // corner a sign hides, or fused with the treads in the ink; more of the region outside
+    // the flights' reach than in it) takes its treads back: the corridor is not to take the
+    // staircase's shape. (A stair room drawn as a long strip is taken so too.)
     bool leaked = false;
     for (auto& st : fp.stairs) {
       const int l = sl(st.Centre());
