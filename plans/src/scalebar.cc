@@ -3,6 +3,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cctype>
 #include <cstdlib>
 #include <sstream>
@@ -37,10 +39,13 @@ double EdgeToEdge(const cv::Mat1b& gray, const cv::Rect& box) {
       if (g[x] <= half) right = x + (half - g[x]) / std::max(1.0, double(g[x + 1]) - g[x]);
     if (left >= 0 && right > left) widths.push_back(right - left);
   }
-  if (widths.empty()) return box.width;
-  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  if (widths.size() < 3) return box.width;
+  // The rows must agree: their middle half within 2 px. The box may reach a few pixels past
+  // the ink (followed along a blurred outline: seven on a 158 px bar), never far short of it.
+  std::sort(widths.begin(), widths.end());
   const double w = widths[widths.size() / 2];
-  return std::abs(w - box.width) <= std::max(3.0, 0.03 * box.width) ? w : box.width;
+  const double spread = widths[3 * widths.size() / 4] - widths[widths.size() / 4];
+  return spread <= 2 && w <= box.width + 3 && w >= 0.85 * box.width ? w : box.width;
 }
 
 }  // namespace

@@ -766,6 +766,21 @@ TEST(PlanStages, ABlurredScaleBarIsMeasuredFromEdgeToEdge) {
   EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 24.0, 0.12);
 }
 
+TEST(PlanStages, AShortBlurredScaleBarIsMeasuredFromEdgeToEdgeToo) {
+  // A 10 m bar of 150 px (15 px/m) blurred as strongly: the ink mask's box reaches some 3 px
+  // past each end, more than a short bar's 3 % (the generated bars of seeds 1-40 read up to
+  // 4.6 % long where the edges were dropped for the box); the edges, agreeing row by row, hold.
+  cv::Mat3b img = TwoRoomSheet();
+  DrawScaleBar(img, 200, 1200, 75, 10, cv::Scalar(0, 0, 0), 2, 18, 0.9);
+  cv::Mat3f f;
+  img.convertTo(f, CV_32FC3);
+  const cv::Mat3b photo = Photographed(f, 1.6, 2.0, 7);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(photo, opt);
+  Report r;
+  EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 15.0, 0.1);
+}
+
 TEST(PlanStages, ScaleBarDrawnAgainstThePlanIsTakenOutOfItsRegion) {
   // The bar and its labels some 40 px below the outer wall: the region (closed over gaps of
   // about a metre) takes them in. The bar is still found, and the region found again without
