@@ -101,6 +101,28 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
                  FormatFixed(std::fmod(std::atan2(north.north.x, -north.north.y) * 180 / M_PI + 360, 360), 1) +
                  " degrees clockwise from the sheet's up");
   lap("north");
+  // The match's scales along the sheet's two axes, weighed with the rectified aspect and the
+  // scale bar (the bar is drawn along the sheet's x).
+  auto RefineScales = [&](plans::Match* m) {
+    const GeorefOptions& g = opt.georef;
+    if (!m->building || (g.aspect_sigma <= 0 && (px_per_m_bar <= 0 || g.scale_bar_sigma <= 0))) return;
+    const plans::ScaleRefinement f =
+        plans::RefineScale(region.outline, px_per_m_bar, g.scale_bar_sigma, g.aspect_sigma, g.icp_iterations, m);
+    if (!f.refined) return;
+    std::string msg = "scale " + FormatFixed(f.px_per_m_x, 3) + " px/m along the sheet's x, " +
+                      FormatFixed(f.px_per_m_y, 3) + " along its y: the footprint fit's " + FormatFixed(f.fit_px_per_m_x, 3) +
+                      " and " + FormatFixed(f.fit_px_per_m_y, 3) + " (standard errors " + FormatFixed(100 * f.sigma_x, 2) +
+                      " % and " + FormatFixed(100 * f.sigma_y, 2) + " %), weighed with the rectified aspect (" +
+                      FormatFixed(100 * g.aspect_sigma, 2) + " %)";
+    if (f.bar_used)
+      msg += " and the scale bar's " + FormatFixed(f.measured_px_per_m, 3) + " (" + FormatFixed(100 * g.scale_bar_sigma, 2) + " %)";
+    rep->Add(Code::kPlanScaleFused, Severity::kInfo, "georeference", m->building->Key(), msg);
+    if (f.measured_px_per_m > 0 && g.scale_bar_sigma > 0 && !f.bar_used)
+      rep->Add(Code::kPlanScaleFused, Severity::kWarning, "georeference", m->building->Key(),
+               "the scale bar's " + FormatFixed(f.measured_px_per_m, 3) +
+                   " px/m is more than three standard errors off the footprint fit's " + FormatFixed(f.fit_px_per_m_x, 3) +
+                   " along the sheet's x: left out");
+  };
   if (!candidates.empty()) {
     GeorefOptions go = opt.georef;
     double prior = region.px_per_m_estimate;
@@ -111,10 +133,11 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
       go.scale_prior_weight = std::max(go.scale_prior_weight, 0.8);
     }
     match = plans::MatchFootprint(region.outline, region.holes, prior, north, candidates, go, rep);
+    RefineScales(&match);
     if (const char* dd = std::getenv("INDOORKIT_DEBUG_DIR")) {
       std::ofstream f(std::string(dd) + "/outline.txt");
       f.precision(10);
-      f << match.local_from_px.scale << " " << match.local_from_px.angle << " " << match.local_from_px.t.x() << " " << match.local_from_px.t.y() << "\n";
+      f << match.local_from_px.scale << " " << match.local_from_px.angle << " " << match.local_from_px.t.x() << " " << match.local_from_px.t.y() << " " << match.local_from_px.stretch << "\n";
       for (const auto& p : region.outline) f << p.x << " " << p.y << "\n";
       f << "Q\n";
       for (const auto& q : match.footprint_local.outer) f << q.x() << " " << q.y() << "\n";
@@ -146,6 +169,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
                  "re-matched with the stair-tread scale (" + FormatFixed(s_treads, 1) + " px/m): " +
                      again.building->Key() + " instead of " + (match.building ? match.building->Key() : "none"));
         match = again;
+        RefineScales(&match);
         px_per_m = 1.0 / match.local_from_px.scale;
         fp = plans::ExtractFloorPlan(en, region, px_per_m, opt.extract, rep);
       }
@@ -343,7 +367,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
       std::vector<cv::Point> q;
       for (const auto& v : match.footprint_local.outer) {
         const Vec2 d = (v - sim.t) / sim.scale;
-        const Vec2 r(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
+        const Vec2 r((c * d.x() - sn * d.y()) / sim.stretch, sn * d.x() + c * d.y());
         q.emplace_back(int(std::lround(r.x())), int(std::lround(-r.y())));
       }
       cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, true, cv::Scalar(255, 200, 0), 4, cv::LINE_AA);

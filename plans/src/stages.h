@@ -137,6 +137,7 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& re
 struct Similarity {
   double scale = 1, angle = 0;
   Vec2 t{0, 0};
+  double stretch = 1;  // the sheet's x is stretched by this before the similarity (aspect error)
   Vec2 Apply(const cv::Point2d& p) const;
 };
 
@@ -156,5 +157,25 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
                      double px_per_m_estimate, const NorthArrow& north,
                      const std::vector<const OsmBuilding*>& candidates, const GeorefOptions& opt,
                      Report* report);
+
+/// The scales along the sheet's two axes, refined after the match.
+struct ScaleRefinement {
+  bool refined = false;             // false: no building matched
+  bool bar_used = false;            // the bar counted (false: none, or too far off the fit)
+  double fit_px_per_m_x = 0, fit_px_per_m_y = 0;  // the footprint fit's, aspect free
+  double sigma_x = 0, sigma_y = 0;  // their log-scale standard errors
+  double measured_px_per_m = 0;     // the scale bar's (along x), 0: none
+  double px_per_m_x = 0, px_per_m_y = 0;  // the result
+};
+
+/// Refits the match with the sheet's x stretched against its y (a rectification that missed
+/// the sheet's aspect, from a focal length or principal point guessed wrong, stretches the
+/// plan along the sheet's axes), then weighs the fit's two scales (standard errors from the
+/// footprint corners' residuals) with the prior that the aspect was right (log-aspect standard
+/// error aspect_sigma) and the scale bar along x (measured_sigma; 0 or a bar more than three
+/// standard errors off the fit: left out), and fits rotation and translation again at those
+/// scales. Updates m in place.
+ScaleRefinement RefineScale(const std::vector<cv::Point>& outline, double measured_px_per_m, double measured_sigma,
+                            double aspect_sigma, int icp_iterations, Match* m);
 
 }  // namespace indoorkit::plans

@@ -89,6 +89,7 @@ enum class Code : int {
   kPlanSplitAtLabels = 1418,
   kPlanLabelsOutOfWalls = 1419,
   kPlanStairsCounted = 1420,
+  kPlanScaleFused = 1421,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,

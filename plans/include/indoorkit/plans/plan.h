@@ -60,6 +60,14 @@ struct GeorefOptions {
   double scale_prior_sigma = 0.3;      ///< log-scale spread of the plan-scale prior
   double scale_prior_weight = 0.5;     ///< score = IoU * (1 - w + w * prior)
   int icp_iterations = 30;
+  /// Log-scale standard error of a scale bar's reading (along the sheet's x); the bar's scale
+  /// and the footprint fit's are weighed by their inverse variances (0: the bar is a prior
+  /// for choosing the building only).
+  double scale_bar_sigma = 0.005;
+  /// Log standard error of the rectified sheet's aspect ratio: the footprint fit may stretch
+  /// the plan along the sheet's x against its y, held to the aspect by this prior (0: no
+  /// stretch).
+  double aspect_sigma = 0.01;
   void Check() const;
 };
 
