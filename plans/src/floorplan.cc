@@ -1902,23 +1902,45 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // A sign hung over the wall covers part of a gap, or all of it (then there is no
       // door): the door is the part of the gap that is not under a sign.
       const cv::Rect gap_box(ds(i, cv::CC_STAT_LEFT), ds(i, cv::CC_STAT_TOP), w, h);
-      const cv::Mat1b open_all = (dl(gap_box) == i) & ~over_walls(gap_box);
-      cv::Mat1b along;
+      const cv::Mat1b gap_all = dl(gap_box) == i;
+      const cv::Mat1b open_all = gap_all & ~over_walls(gap_box);
+      cv::Mat1b along, along_all;
       const bool horiz = w >= h;
       cv::reduce(open_all, along, horiz ? 0 : 1, cv::REDUCE_MAX);
+      cv::reduce(gap_all, along_all, horiz ? 0 : 1, cv::REDUCE_MAX);
       // A sign hung between two doors (a wall stub it hides) leaves a gap over both, one
       // door each side of it.
-      if (!horiz) along = along.t();
+      if (!horiz) {
+        along = along.t();
+        along_all = along_all.t();
+      }
       RowSpans(along, [&](int, int a0, int a1) {
         const cv::Rect part = horiz ? cv::Rect(a0, 0, a1 - a0, h) : cv::Rect(0, a0, w, a1 - a0);
         const cv::Mat1b open = open_all(part);
         const cv::Point part_at = gap_box.tl() + part.tl();
-        const double len = a1 - a0;
+        // A sign hung beside a door hides the door's far end: the gap runs on beneath it, and
+        // what shows (a decimetre at least) may be narrower than a door. Then the door starts
+        // where the gap shows and runs under the sign for what the gap holds there, up to a
+        // common door's width (0.9 m): its middle lies within a few decimetres of the true one
+        // (seeds 1-40: doors matched 1513 -> 1559 of 1951, predicted 1913 -> 1981).
+        int hidden_hi = 0, hidden_lo = 0;
+        for (int k = a1; k < along_all.cols && along_all(0, k) && !along(0, k); ++k) ++hidden_hi;
+        for (int k = a0 - 1; k >= 0 && along_all(0, k) && !along(0, k); --k) ++hidden_lo;
+        double len = a1 - a0, mid = -1;
+        if (len < 0.55 * s && (hidden_hi > 0) != (hidden_lo > 0) && len >= 0.1 * s) {
+          const double full = std::min(len + hidden_hi + hidden_lo, 0.9 * s);
+          if (full < 0.55 * s) return;
+          mid = hidden_hi > 0 ? a0 + full / 2 : a1 - full / 2;
+          len = full;
+        }
         const double width_m = len / s;
         if (width_m < 0.55 || width_m > 1.7 || th > 0.7 * s || th > 0.6 * len) return;
         const cv::Moments mo = cv::moments(open, true);
         if (mo.m00 <= 0) return;
-        const cv::Point2d c(part_at.x + mo.m10 / mo.m00, part_at.y + mo.m01 / mo.m00);
+        // The part that shows, or for a door running on under a sign: across the wall from
+        // the part that shows, along it the door's middle.
+        cv::Point2d c(part_at.x + mo.m10 / mo.m00, part_at.y + mo.m01 / mo.m00);
+        if (mid >= 0) (horiz ? c.x : c.y) = (horiz ? gap_box.x : gap_box.y) + mid;
         const cv::Point2d n = horiz ? cv::Point2d(0, 1) : cv::Point2d(1, 0);  // across the wall
         int a = -1, b = -1;
         // A door drawn with its leaf and swing arc closes a quarter-circle cell off the room

@@ -582,6 +582,26 @@ TEST(PlanStages, ASignHidingACornerClosesTheDoorBesideIt) {
   EXPECT_GT(b.y, 340) << "and at its top wall";
 }
 
+TEST(PlanStages, ADoorMostlyHiddenByASignBesideItIsADoor) {
+  // 40 px/m. A corridor over two rooms; the left room's door, 0.9 m wide, has a 1 m sign hung
+  // over its far end and the wall beyond: a quarter metre of the gap shows. The wall runs on
+  // beneath the sign, the gap with it: the door is the part that shows and what the gap holds
+  // under the sign, its middle where the door's is.
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0);
+  cv::line(img, cv::Point(100, 350), cv::Point(500, 350), k, 5);    // the wall, up to the door
+  cv::line(img, cv::Point(536, 350), cv::Point(1100, 350), k, 5);   // and on beyond it
+  cv::line(img, cv::Point(750, 350), cv::Point(750, 600), k, 5);    // between the two rooms
+  cv::line(img, cv::Point(900, 350), cv::Point(940, 350), cv::Scalar(250, 250, 250), 7);  // the right room's door, 1 m
+  cv::rectangle(img, cv::Rect(510, 330, 40, 40), kSignRed, cv::FILLED);  // the sign
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
+  int doors_here = 0;
+  for (const auto& d : fp.doors)
+    if (!d.exit && std::abs(d.centre.y - 350) < 8 && std::abs(d.centre.x - 518) < 8) ++doors_here;
+  EXPECT_EQ(doors_here, 1);
+}
+
 TEST(PlanStages, ASignWhosePictogramOpensToItsRimHidesTheCorner) {
   // As above, but the sign's pictogram is a white disc that opens wide to the sign's rim (a
   // hose reel): its red is a ring open on one side, which no sealing closes. The sign is
