@@ -386,4 +386,5 @@ ScaleRefinement RefineScale(const std::vector<cv::Point>& outline, double measur
   f.px_per_m_y = 1.0 / scale;
   return f;
 }
+
 }  // namespace indoorkit::plans

@@ -771,34 +771,32 @@ TEST(PlanStages, ScaleBarWithAnOpenSegmentIsMeasuredToItsEnd) {
   EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 12.0, 0.3);
 }
 
-TEST(PlanStages, ABlurredScaleBarIsMeasuredFromEdgeToEdge) {
-  // A 10 m bar of 240 px (24 px/m), photographed: blurred over some 2 px, as a camera leaves
-  // it. The ink mask reaches past the blurred ends (the bar read 2 % long, 245 px); its length
-  // is taken where its grey crosses halfway between paper and ink.
+// The scale a black bar of two halves of `half` px, `h` px high, reads on the two-room sheet
+// photographed (blurred over some 2 px, as a camera leaves it).
+double PhotographedBarPxPerM(int half, int h, int dy, double font) {
   cv::Mat3b img = TwoRoomSheet();
-  DrawScaleBar(img, 200, 1200, 120, 12, cv::Scalar(0, 0, 0), 2, 20, 1.0);
+  DrawScaleBar(img, 200, 1200, half, h, cv::Scalar(0, 0, 0), 2, dy, font);
   cv::Mat3f f;
   img.convertTo(f, CV_32FC3);
   const cv::Mat3b photo = Photographed(f, 1.6, 2.0, 7);
   ExtractOptions opt;
   const plans::Enhanced en = plans::Enhance(photo, opt);
   Report r;
-  EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 24.0, 0.12);
+  return plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m;
+}
+
+TEST(PlanStages, ABlurredScaleBarIsMeasuredFromEdgeToEdge) {
+  // A 10 m bar of 240 px (24 px/m), photographed. The ink mask reaches past the blurred ends
+  // (the bar read 2 % long, 245 px); its length is taken where its grey crosses halfway
+  // between paper and ink.
+  EXPECT_NEAR(PhotographedBarPxPerM(120, 12, 20, 1.0), 24.0, 0.12);
 }
 
 TEST(PlanStages, AShortBlurredScaleBarIsMeasuredFromEdgeToEdgeToo) {
   // A 10 m bar of 150 px (15 px/m) blurred as strongly: the ink mask's box reaches some 3 px
   // past each end, more than a short bar's 3 % (the generated bars of seeds 1-40 read up to
   // 4.6 % long where the edges were dropped for the box); the edges, agreeing row by row, hold.
-  cv::Mat3b img = TwoRoomSheet();
-  DrawScaleBar(img, 200, 1200, 75, 10, cv::Scalar(0, 0, 0), 2, 18, 0.9);
-  cv::Mat3f f;
-  img.convertTo(f, CV_32FC3);
-  const cv::Mat3b photo = Photographed(f, 1.6, 2.0, 7);
-  ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(photo, opt);
-  Report r;
-  EXPECT_NEAR(plans::FindScaleBar(en, plans::FindPlanRegion(en, opt), &r).px_per_m, 15.0, 0.1);
+  EXPECT_NEAR(PhotographedBarPxPerM(75, 10, 18, 0.9), 15.0, 0.1);
 }
 
 TEST(PlanStages, ScaleBarDrawnAgainstThePlanIsTakenOutOfItsRegion) {
