@@ -1983,6 +1983,65 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
     });
     fp.doors = std::move(kept);
+    // Every room has a door. A room left with none, whose wall to a corridor a sign hangs over,
+    // has it beneath the sign (hung over the door, it hides the whole gap, and the wall filled
+    // through it closes the room): there, on the wall between the two, where the sign's
+    // middle is (a 1 m sign over a 0.9 m door: its middle within half a metre of the door's
+    // about half the time; seeds 1-40: 43 of 85 such doors matched a true one; without it
+    // the room has no way in for routing).
+    {
+      std::vector<int> doors_of(fp.spaces.size(), 0);
+      for (const auto& d : fp.doors) {
+        if (d.space_a >= 0) ++doors_of[size_t(d.space_a)];
+        if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
+      }
+      cv::Mat1i bl, bs;
+      cv::Mat bc;
+      const int bn = cv::connectedComponentsWithStats(signs, bl, bs, bc, 8, CV_32S);
+      const int reach = std::max(2, int(std::lround(0.5 * s)));
+      std::vector<FloorPlanPx::DoorPx> added;
+      for (int k = 1; k < bn; ++k) {
+        const cv::Rect r(bs(k, cv::CC_STAT_LEFT), bs(k, cv::CC_STAT_TOP), bs(k, cv::CC_STAT_WIDTH), bs(k, cv::CC_STAT_HEIGHT));
+        if (std::max(r.width, r.height) > 2.0 * s) continue;
+        const cv::Rect near = (r - cv::Point(reach, reach) + cv::Size(2 * reach, 2 * reach)) & cv::Rect(0, 0, sl.cols, sl.rows);
+        const cv::Point2d c(bc.at<double>(k, 0), bc.at<double>(k, 1));
+        // The nearest pixel of each space round the sign.
+        std::map<int, std::pair<double, cv::Point2d>> nearest;
+        for (int y = near.y; y < near.br().y; ++y)
+          for (int x = near.x; x < near.br().x; ++x) {
+            if (sl(y, x) <= 0) continue;
+            const int sp = space_of[size_t(sl(y, x))];
+            if (sp < 0) continue;
+            const double d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
+            auto it = nearest.find(sp);
+            if (it == nearest.end() || d2 < it->second.first) nearest[sp] = {d2, cv::Point2d(x, y)};
+          }
+        for (const auto& [room, rn] : nearest) {
+          if (fp.spaces[size_t(room)].kind != SpaceKind::kRoom || doors_of[size_t(room)] > 0) continue;
+          int corridor = -1;
+          double best = 1e18;
+          for (const auto& [other, on] : nearest)
+            if (fp.spaces[size_t(other)].kind == SpaceKind::kCorridor && on.first < best) {
+              best = on.first;
+              corridor = other;
+            }
+          if (corridor < 0) continue;
+          const cv::Point2d a = rn.second, b = nearest[corridor].second;
+          if (cv::norm(a - b) > 1.0 * s) continue;  // not across one wall
+          FloorPlanPx::DoorPx d;
+          d.centre = 0.5 * (a + b);
+          d.width_px = 0.9 * s;
+          d.space_a = room;
+          d.space_b = corridor;
+          added.push_back(d);
+          ++doors_of[size_t(room)];
+        }
+      }
+      for (const auto& d : added) fp.doors.push_back(d);
+      std::sort(fp.doors.begin(), fp.doors.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
+        return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
+      });
+    }
   }
 
   // You are here (found above, before the bridging).

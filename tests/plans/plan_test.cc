@@ -602,6 +602,33 @@ TEST(PlanStages, ADoorMostlyHiddenByASignBesideItIsADoor) {
   EXPECT_EQ(doors_here, 1);
 }
 
+TEST(PlanStages, ARoomWhoseDoorASignHidesWhollyHasItBeneathTheSign) {
+  // 40 px/m. A 2.5 m corridor over two rooms. The left room's only door is hidden wholly by a
+  // sign hung over it (the wall shows on both sides, and is filled through): every room has a
+  // door, so the door is beneath the sign. The right room has its own door in sight; a sign on
+  // the wall between the two rooms (no corridor there) makes no door.
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0);
+  cv::line(img, cv::Point(100, 200), cv::Point(900, 200), k, 5);    // the corridor's wall,
+  cv::line(img, cv::Point(940, 200), cv::Point(1100, 200), k, 5);   // the right room's 1 m door in it
+  cv::line(img, cv::Point(750, 200), cv::Point(750, 600), k, 5);    // between the two rooms
+  cv::rectangle(img, cv::Rect(400, 180, 40, 40), kSignRed, cv::FILLED);  // over the left room's door
+  cv::rectangle(img, cv::Rect(730, 380, 40, 40), kSignRed, cv::FILLED);  // between the rooms
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
+  int beneath = 0, right = 0, between = 0;
+  for (const auto& d : fp.doors) {
+    if (d.exit) continue;
+    if (std::abs(d.centre.y - 200) < 8 && std::abs(d.centre.x - 420) < 10) ++beneath;
+    if (std::abs(d.centre.y - 200) < 8 && std::abs(d.centre.x - 920) < 10) ++right;
+    if (std::abs(d.centre.x - 750) < 10) ++between;
+  }
+  EXPECT_EQ(beneath, 1) << "the door beneath the sign";
+  EXPECT_EQ(right, 1) << "the right room's own door";
+  EXPECT_EQ(between, 0) << "no door where the sign hangs between two rooms";
+  EXPECT_EQ(fp.doors.size(), 2u);
+}
+
 TEST(PlanStages, ASignWhosePictogramOpensToItsRimHidesTheCorner) {
   // As above, but the sign's pictogram is a white disc that opens wide to the sign's rim (a
   // hose reel): its red is a ring open on one side, which no sealing closes. The sign is
