@@ -1995,16 +1995,19 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         if (d.space_a >= 0) ++doors_of[size_t(d.space_a)];
         if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
       }
+      // The signs on the plan's box only (the rest of the sheet holds the legend's).
+      const cv::Rect plan = pr.box & cv::Rect(0, 0, sl.cols, sl.rows);
       cv::Mat1i bl, bs;
       cv::Mat bc;
-      const int bn = cv::connectedComponentsWithStats(signs, bl, bs, bc, 8, CV_32S);
+      const int bn = cv::connectedComponentsWithStats(signs(plan), bl, bs, bc, 8, CV_32S);
       const int reach = std::max(2, int(std::lround(0.5 * s)));
       std::vector<FloorPlanPx::DoorPx> added;
       for (int k = 1; k < bn; ++k) {
-        const cv::Rect r(bs(k, cv::CC_STAT_LEFT), bs(k, cv::CC_STAT_TOP), bs(k, cv::CC_STAT_WIDTH), bs(k, cv::CC_STAT_HEIGHT));
+        const cv::Rect r = cv::Rect(bs(k, cv::CC_STAT_LEFT), bs(k, cv::CC_STAT_TOP), bs(k, cv::CC_STAT_WIDTH),
+                                    bs(k, cv::CC_STAT_HEIGHT)) + plan.tl();
         if (std::max(r.width, r.height) > 2.0 * s) continue;
         const cv::Rect near = (r - cv::Point(reach, reach) + cv::Size(2 * reach, 2 * reach)) & cv::Rect(0, 0, sl.cols, sl.rows);
-        const cv::Point2d c(bc.at<double>(k, 0), bc.at<double>(k, 1));
+        const cv::Point2d c(plan.x + bc.at<double>(k, 0), plan.y + bc.at<double>(k, 1));
         // The nearest pixel of each space round the sign.
         std::map<int, std::pair<double, cv::Point2d>> nearest;
         for (int y = near.y; y < near.br().y; ++y)
