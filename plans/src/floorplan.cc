@@ -1979,10 +1979,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       }
       if (!dup) kept.push_back(d);
     }
-    std::sort(kept.begin(), kept.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
-      return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
-    });
-    fp.doors = std::move(kept);
     // Every room has a door. A room left with none, whose wall to a corridor a sign hangs over,
     // has it beneath the sign (hung over the door, it hides the whole gap, and the wall filled
     // through it closes the room): there, on the wall between the two, where the sign's
@@ -1991,7 +1987,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // the room has no way in for routing).
     {
       std::vector<int> doors_of(fp.spaces.size(), 0);
-      for (const auto& d : fp.doors) {
+      for (const auto& d : kept) {
         if (d.space_a >= 0) ++doors_of[size_t(d.space_a)];
         if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
       }
@@ -2001,7 +1997,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       cv::Mat bc;
       const int bn = cv::connectedComponentsWithStats(signs(plan), bl, bs, bc, 8, CV_32S);
       const int reach = std::max(2, int(std::lround(0.5 * s)));
-      std::vector<FloorPlanPx::DoorPx> added;
       for (int k = 1; k < bn; ++k) {
         const cv::Rect r = cv::Rect(bs(k, cv::CC_STAT_LEFT), bs(k, cv::CC_STAT_TOP), bs(k, cv::CC_STAT_WIDTH),
                                     bs(k, cv::CC_STAT_HEIGHT)) + plan.tl();
@@ -2036,15 +2031,15 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
           d.width_px = 0.9 * s;
           d.space_a = room;
           d.space_b = corridor;
-          added.push_back(d);
+          kept.push_back(d);
           ++doors_of[size_t(room)];
         }
       }
-      for (const auto& d : added) fp.doors.push_back(d);
-      std::sort(fp.doors.begin(), fp.doors.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
-        return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
-      });
     }
+    std::sort(kept.begin(), kept.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
+      return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
+    });
+    fp.doors = std::move(kept);
   }
 
   // You are here (found above, before the bridging).

@@ -35,6 +35,12 @@ Vec2 Similarity::Apply(const cv::Point2d& p) const {
   return {scale * (c * x - s * y) + t.x(), scale * (s * x + c * y) + t.y()};
 }
 
+cv::Point2d Similarity::Unapply(const Vec2& local) const {
+  const double c = std::cos(-angle), s = std::sin(-angle);
+  const Vec2 d = (local - t) / scale;
+  return {(c * d.x() - s * d.y()) / stretch, -(s * d.x() + c * d.y())};
+}
+
 namespace {
 
 std::vector<Vec2> Sample(const Ring& r, int n) {
@@ -71,6 +77,23 @@ Vec2 Closest(const Vec2& p, const Ring& r) {
     }
   }
   return out;
+}
+
+// The outline in a y-up pixel frame, counter-clockwise, its duplicate and collinear vertices
+// taken out.
+Ring PlanRing(const std::vector<cv::Point>& outline) {
+  Ring P;
+  for (const auto& p : outline) P.emplace_back(p.x, -double(p.y));
+  P = RemoveCollinearVertices(RemoveDuplicateVertices(P), 0.5);
+  if (SignedArea(P) < 0) std::reverse(P.begin(), P.end());
+  return P;
+}
+
+// The RMS distance of a ring's vertices to a polygon's boundary.
+double RmsToBoundary(const Ring& r, const Polygon& q) {
+  double ss = 0;
+  for (const auto& p : r) ss += std::pow(DistanceToBoundary(p, q), 2);
+  return std::sqrt(ss / double(r.size()));
 }
 
 // Umeyama: the similarity that maps src onto dst in least squares.
@@ -204,11 +227,7 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
                      const std::vector<const OsmBuilding*>& candidates, const GeorefOptions& opt, Report* report) {
   opt.Check();
   Match best;
-  // The outline in a y-up pixel frame.
-  Ring P;
-  for (const auto& p : outline) P.emplace_back(p.x, -double(p.y));
-  P = RemoveCollinearVertices(RemoveDuplicateVertices(P), 0.5);
-  if (SignedArea(P) < 0) std::reverse(P.begin(), P.end());
+  const Ring P = PlanRing(outline);
   if (P.size() < 3) return best;
   Polygon Pp{P, {}};
   for (const auto& h : holes) {
@@ -286,9 +305,7 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
         m.footprint_local = Q;
         m.iou = iou;
         m.score = score;
-        double ss = 0;
-        for (const auto& p : Pt.outer) ss += std::pow(DistanceToBoundary(p, Q), 2);
-        m.residual_m = std::sqrt(ss / double(Pt.outer.size()));
+        m.residual_m = RmsToBoundary(Pt.outer, Q);
       }
     }
     if (local_best > best.score) {
@@ -315,10 +332,7 @@ ScaleRefinement RefineScale(const std::vector<cv::Point>& outline, double measur
                             double aspect_sigma, int icp_iterations, Match* m) {
   ScaleRefinement f;
   if (!m->building) return f;
-  Ring P;
-  for (const auto& p : outline) P.emplace_back(p.x, -double(p.y));
-  P = RemoveCollinearVertices(RemoveDuplicateVertices(P), 0.5);
-  if (SignedArea(P) < 0) std::reverse(P.begin(), P.end());
+  const Ring P = PlanRing(outline);
   const Ring& Q = m->footprint_local.outer;
   if (P.size() < 3 || Q.size() < 3) return f;
   const std::vector<Vec2> ps = Sample(P, 300), qs = Sample(Q, 300);
@@ -377,10 +391,7 @@ ScaleRefinement RefineScale(const std::vector<cv::Point>& outline, double measur
   const Ring Pa = Stretched(P, a);
   Icp(Pa, Stretched(ps, a), Q, qs, std::max(1, icp_iterations / 3), &scale, &scale, &angle, &t, 0);
   m->local_from_px = Similarity{scale, angle, t, a};
-  double rr = 0;
-  const Ring Pn = ApplyRing(Pa, scale, angle, t);
-  for (const auto& p : Pn) rr += std::pow(DistanceToBoundary(p, m->footprint_local), 2);
-  m->residual_m = std::sqrt(rr / double(Pn.size()));
+  m->residual_m = RmsToBoundary(ApplyRing(Pa, scale, angle, t), m->footprint_local);
   f.refined = true;
   f.px_per_m_x = 1.0 / (scale * a);
   f.px_per_m_y = 1.0 / scale;

@@ -363,12 +363,10 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     cv::drawContours(ov, cc, -1, cv::Scalar(0, 140, 255), 2, cv::LINE_AA);
     if (match.building) {
       // The fitted footprint, drawn back onto the sheet.
-      const double c = std::cos(-sim.angle), sn = std::sin(-sim.angle);
       std::vector<cv::Point> q;
       for (const auto& v : match.footprint_local.outer) {
-        const Vec2 d = (v - sim.t) / sim.scale;
-        const Vec2 r((c * d.x() - sn * d.y()) / sim.stretch, sn * d.x() + c * d.y());
-        q.emplace_back(int(std::lround(r.x())), int(std::lround(-r.y())));
+        const cv::Point2d r = sim.Unapply(v);
+        q.emplace_back(int(std::lround(r.x)), int(std::lround(r.y)));
       }
       cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, true, cv::Scalar(255, 200, 0), 4, cv::LINE_AA);
     }

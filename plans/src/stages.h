@@ -139,6 +139,7 @@ struct Similarity {
   Vec2 t{0, 0};
   double stretch = 1;  // the sheet's x is stretched by this before the similarity (aspect error)
   Vec2 Apply(const cv::Point2d& p) const;
+  cv::Point2d Unapply(const Vec2& local) const;  // back to rectified pixels
 };
 
 struct Match {
