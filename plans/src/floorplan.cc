@@ -30,6 +30,7 @@ void ExtractOptions::Check() const {
   IK_CHECK_GT(corridor_elongation, 1);
   IK_CHECK(min_label_px >= 4 && min_label_px <= 200);
   IK_CHECK(face_growth_px >= 0 && face_growth_px <= 10);
+  IK_CHECK(split_neck_m >= 0 && split_neck_m <= 3);
 }
 
 }  // namespace indoorkit
@@ -1322,6 +1323,195 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
 
 }  // namespace
 
+// Regions that are two spaces joined through a door gap the bridging left open (a door beside
+// a corner a sign hides, a frame drawn faintly, a wall end lost in the blur). The parts wider
+// than a door are the region's cores (farther than half a neck from its edge, a square metre
+// at least); between two cores the widest path passes a saddle of the distance to the edge
+// (found by adding the region's pixels from the farthest inwards, a union-find joining them:
+// where two components holding cores meet). A saddle is a door when a line through it along
+// the rows or the columns (or a wall's thickness either side) runs free for less than the
+// neck's width, then on in the walls for half a metre either way (80 % of it), and cutting
+// that run parts the region in two, each with a core. Where a corridor is narrowed by a sign,
+// a door's leaf or a stub, a wall runs along the passage on one side at least, and the line
+// across is free again past that wall: no cut; a route's dashes down a corridor's middle are
+// walls on a line, but cutting between them parts nothing. Staircases (their flights' strips
+// joined on purpose) are left whole.
+cv::Mat1b SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat1i& ss, int n,
+                       const std::vector<FloorPlanPx::StairPx>& stairs, double s, double neck_m, int* count) {
+  cv::Mat1b cuts = cv::Mat1b::zeros(free_mask.size());
+  const double r_core = 0.5 * neck_m * s;
+  const double min_core_area = 1.0 * s * s;
+  const int beyond = std::max(2, int(std::lround(0.8 * s)));
+  const int max_run = int(std::floor(neck_m * s));
+  const int reach = std::max(1, int(std::lround(0.2 * s)));
+  const int max_thick = std::max(4, int(std::lround(0.45 * s)));  // a partition, across (blurred)
+  std::vector<char> stair_region(size_t(n), 0);
+  for (const auto& st : stairs) {
+    const int l = sl(st.Centre());
+    if (l > 0) stair_region[size_t(l)] = 1;
+  }
+  // The distance to the walls and the cores over the plan at once (a region's nearest pixel
+  // not its own is a wall's: regions are parted by walls), and the regions with two cores.
+  const cv::Rect roi = Padded(cv::boundingRect(free_mask), 1, free_mask.size());
+  if (roi.area() == 0) return cuts;
+  cv::Mat1f gdt;
+  cv::distanceTransform(free_mask(roi), gdt, cv::DIST_L2, cv::DIST_MASK_3);
+  cv::Mat1i gcl, gcs;
+  cv::Mat gcc;
+  const int gn = cv::connectedComponentsWithStats(gdt > r_core, gcl, gcs, gcc, 8, CV_32S);
+  std::vector<char> kept_core(size_t(gn), 0);
+  std::vector<int> cores_in(size_t(n), 0);
+  {
+    std::vector<char> seen(size_t(gn), 0);
+    for (int y = 0; y < gcl.rows; ++y)
+      for (int x = 0; x < gcl.cols; ++x)
+        if (const int c = gcl(y, x); c > 0 && !seen[size_t(c)]) {
+          seen[size_t(c)] = 1;
+          if (gcs(c, cv::CC_STAT_AREA) < min_core_area) continue;
+          kept_core[size_t(c)] = 1;
+          ++cores_in[size_t(sl(y + roi.y, x + roi.x))];
+        }
+  }
+  // The walls a door opens in belong to the wall network: a label's glyphs, a route's dash,
+  // a speck are pieces of their own (less than 3 m across). Found when first needed.
+  cv::Mat1b network;
+  auto in_network = [&](const cv::Point& g) {
+    if (network.empty()) {
+      cv::Mat1i wl, ws;
+      cv::Mat wc;
+      const int wn = cv::connectedComponentsWithStats(free_mask(roi) == 0, wl, ws, wc, 8, CV_32S);
+      std::vector<uchar> big(size_t(wn), 0);
+      for (int k = 1; k < wn; ++k)
+        big[size_t(k)] = std::max(ws(k, cv::CC_STAT_WIDTH), ws(k, cv::CC_STAT_HEIGHT)) >= 3 * s ? 255 : 0;
+      network = cv::Mat1b(wl.size());
+      for (int y = 0; y < wl.rows; ++y)
+        for (int x = 0; x < wl.cols; ++x) network(y, x) = big[size_t(wl(y, x))];
+    }
+    const cv::Point l = g - roi.tl();
+    return l.x >= 0 && l.y >= 0 && l.x < network.cols && l.y < network.rows && network(l) != 0;
+  };
+  for (int i = 1; i < n; ++i) {
+    if (stair_region[size_t(i)] || cores_in[size_t(i)] < 2) continue;
+    const cv::Rect box(ss(i, cv::CC_STAT_LEFT), ss(i, cv::CC_STAT_TOP), ss(i, cv::CC_STAT_WIDTH), ss(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect pad = Padded(box, 1, sl.size()) & roi;
+    cv::Mat1b m = sl(pad) == i;
+    const cv::Mat1f dt = gdt(pad - roi.tl());
+    const cv::Mat1i cl = gcl(pad - roi.tl());
+    auto core_at = [&](int y, int x) { const int c = cl(y, x); return c > 0 && kept_core[size_t(c)] ? c : 0; };
+    // Saddles: the region's pixels from the farthest from its edge inwards (by quarter
+    // pixels; in raster order within one), joined to their 4-neighbours already added.
+    const int W = m.cols, H = m.rows;
+    std::vector<int> order;
+    {
+      std::vector<int> bucket_size;
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+          if (m(y, x)) {
+            const size_t b = size_t(dt(y, x) * 4);
+            if (b >= bucket_size.size()) bucket_size.resize(b + 1, 0);
+            ++bucket_size[b];
+          }
+      std::vector<int> start(bucket_size.size() + 1, 0);
+      for (size_t b = bucket_size.size(); b-- > 0;) start[b] = start[b + 1] + bucket_size[b];  // farthest first
+      order.assign(size_t(start[0]), 0);
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+          if (m(y, x)) {
+            const size_t b = size_t(dt(y, x) * 4);
+            order[size_t(start[b + 1] + --bucket_size[b])] = y * W + x;
+          }
+      // (Filled from each bucket's end: reversed within a bucket; put back in raster order.)
+      for (size_t b = 0; b + 1 < start.size(); ++b) std::reverse(order.begin() + start[b + 1], order.begin() + start[b]);
+    }
+    std::vector<int> parent(size_t(W * H), -1), core_of(size_t(W * H), 0);
+    auto find = [&](int k) {
+      int r = k;
+      while (parent[size_t(r)] != r) r = parent[size_t(r)];
+      while (parent[size_t(k)] != r) {
+        const int up = parent[size_t(k)];
+        parent[size_t(k)] = r;
+        k = up;
+      }
+      return r;
+    };
+    std::vector<cv::Point> saddles;
+    for (const int k : order) {
+      parent[size_t(k)] = k;
+      core_of[size_t(k)] = core_at(k / W, k % W);
+      const int x = k % W, y = k / W;
+      const int nbs[4] = {x > 0 ? k - 1 : -1, x + 1 < W ? k + 1 : -1, y > 0 ? k - W : -1, y + 1 < H ? k + W : -1};
+      for (const int q : nbs) {
+        if (q < 0 || parent[size_t(q)] < 0) continue;
+        const int ra = find(k), rb = find(q);
+        if (ra == rb) continue;
+        const int ca = core_of[size_t(ra)], cb = core_of[size_t(rb)];
+        if (ca > 0 && cb > 0 && ca != cb) saddles.emplace_back(x, y);
+        parent[size_t(rb)] = ra;
+        core_of[size_t(ra)] = ca > 0 ? ca : cb;
+      }
+    }
+    auto is_free = [&](const cv::Point& p) { return p.x >= 0 && p.y >= 0 && p.x < W && p.y < H && m(p) != 0; };
+    // Each part of a cut region: a core at least (the pixels farther than r_core).
+    auto parts_with_cores = [&](const cv::Mat1b& mm) {
+      cv::Mat1i pl;
+      const int pn = cv::connectedComponents(mm, pl, 4, CV_32S);
+      std::vector<char> has(size_t(pn), 0);
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+          if (pl(y, x) > 0 && core_at(y, x) > 0) has[size_t(pl(y, x))] = 1;
+      return int(std::count(has.begin(), has.end(), 1));
+    };
+    int parts = 1, cut_here = 0;
+    for (const cv::Point& c : saddles) {
+      bool cut = false;
+      for (int axis = 0; axis < 2 && !cut; ++axis) {
+        const cv::Point d = axis == 0 ? cv::Point(1, 0) : cv::Point(0, 1), perp(d.y, d.x);
+        for (int off = 0; off <= 2 * reach && !cut; ++off) {
+          const int o = (off + 1) / 2 * (off % 2 ? 1 : -1);  // 0, 1, -1, 2, -2, ...
+          const cv::Point p0 = c + perp * o;
+          if (!is_free(p0)) continue;
+          int run[2] = {0, 0};
+          bool blocked = true, wall = false;
+          for (int side = 0; side < 2 && blocked; ++side) {
+            const cv::Point dir = side == 0 ? d : -d;
+            int k = 1;
+            while (k <= max_run && is_free(p0 + dir * k)) ++k;
+            run[side] = k - 1;
+            blocked = k <= max_run;
+            // (A partition: thin across. A label's glyphs joined to a wall, a sign, are as
+            // thick as they are wide.)
+            int on = 0, thin = 0;
+            for (int t = k; t < k + beyond && blocked; ++t) {
+              const cv::Point g = p0 + dir * t + pad.tl();
+              if (!in_network(g)) continue;
+              ++on;
+              int across = 1;
+              for (int f = -1; f <= 1; f += 2)
+                for (int u = 1; u <= max_thick; ++u) {
+                  const cv::Point h = g + perp * (f * u);
+                  if (h.x < 0 || h.y < 0 || h.x >= free_mask.cols || h.y >= free_mask.rows || free_mask(h)) break;
+                  ++across;
+                }
+              thin += across <= max_thick;
+            }
+            wall = wall || (on >= 0.8 * beyond && thin >= 0.8 * beyond);
+          }
+          const bool ok = blocked && wall;
+          if (!ok || run[0] + run[1] + 1 > max_run) continue;
+          cv::Mat1b trial = m.clone();
+          for (int t = -run[1]; t <= run[0]; ++t) trial(p0 + d * t) = 0;
+          const int np = parts_with_cores(trial);
+          if (np <= parts) continue;
+          m = trial, parts = np, cut = true, ++cut_here;
+          for (int t = -run[1]; t <= run[0]; ++t) cuts(p0 + d * t + pad.tl()) = 255;
+        }
+      }
+    }
+    *count += cut_here > 0;
+  }
+  return cuts;
+}
+
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
                              Report* report) {
   opt.Check();
@@ -1749,6 +1939,19 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       leaked = true;
     }
     if (leaked) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+  }
+  if (opt.split_neck_m > 0) {
+    int necks = 0;
+    const cv::Mat1b neck_cuts = SplitAtNecks(free_mask, sl, ss, n, fp.stairs, s, opt.split_neck_m, &necks);
+    if (necks > 0) {
+      free_mask &= ~neck_cuts;
+      fp.cuts |= neck_cuts;
+      n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+      if (report)
+        report->Add(Code::kPlanSplitAtNecks, Severity::kInfo, "spaces", "",
+                    std::to_string(necks) + " region(s) cut where two parts wider than a door meet through a neck narrower than " +
+                        FormatFixed(opt.split_neck_m, 2) + " m (a door gap not closed)");
+    }
   }
   const double min_area_px = opt.min_space_area_m2 * s * s;
   // Local wall thickness, to tell courtyards (all exterior walls around) from rooms.

@@ -142,6 +142,7 @@ TEST(PlanStages, BridgingClosesADoorGap) {
   const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);  // 40 px/m: gap 1.25 m
   EXPECT_EQ(fp.spaces.size(), 2u);
   opt.max_bridge_gap_m = 0.5;
+  opt.split_neck_m = 0;  // (else the open gap, 1.07 m in the free space, is cut as a neck)
   const plans::FloorPlanPx open = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
   EXPECT_EQ(open.spaces.size(), 1u);
 }
@@ -699,6 +700,51 @@ TEST(PlanStages, DoorLeafOpenIntoTheCorridorDoesNotCutIt) {
   const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   EXPECT_EQ(fp.spaces.size(), 6u) << "two rooms above the corridor, three below, and the corridor";
   EXPECT_EQ(Corridors(fp), 1);
+}
+
+TEST(PlanStages, ADoorGapLeftOpenIsCutAtItsNeck) {
+  // 40 px/m. A 2.5 m corridor over a room, the room's 0.9 m door in the corridor wall. With
+  // the bridging held to 0.5 m the door stays open and the two are one region; they meet
+  // through a neck narrower than a door, in a wall that runs on either side: two spaces, cut
+  // along the wall's line. Without the neck split they stay one.
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0);
+  cv::line(img, cv::Point(100, 200), cv::Point(500, 200), k, 5);
+  cv::line(img, cv::Point(536, 200), cv::Point(1100, 200), k, 5);  // the door at x 500-536
+  ExtractOptions opt;
+  opt.max_bridge_gap_m = 0.5;
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0, opt);
+  ASSERT_EQ(fp.spaces.size(), 2u) << "the corridor and the room";
+  for (const auto& sp : fp.spaces) {
+    const cv::Rect b = cv::boundingRect(sp.rings[0]);
+    EXPECT_TRUE(b.br().y < 215 || b.y > 185) << "each on its own side of the wall: " << b;
+  }
+  EXPECT_GT(cv::countNonZero(fp.cuts(cv::Rect(498, 190, 40, 20))), 0) << "the cut lies in the door";
+  opt.split_neck_m = 0;
+  EXPECT_EQ(ExtractAt(img, 40.0, opt).spaces.size(), 1u);
+}
+
+TEST(PlanStages, ACorridorNarrowedBySomethingOnOneSideIsNotCut) {
+  // 40 px/m. A 2 m corridor narrowed to 0.8 m for a metre by a block standing against its
+  // lower wall (a cupboard, a sign's bulk): a neck as narrow as a door, but the wall across
+  // from the block runs along the passage, and the line across the neck is free again beyond
+  // it. One corridor.
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0);
+  cv::line(img, cv::Point(100, 300), cv::Point(1100, 300), k, 5);
+  cv::line(img, cv::Point(100, 380), cv::Point(1100, 380), k, 5);  // the corridor, y 300-380
+  cv::rectangle(img, cv::Rect(600, 332, 40, 48), k, cv::FILLED);   // the block, 1.2 m deep
+  for (int x : {400, 800}) {
+    cv::line(img, cv::Point(x, 100), cv::Point(x, 300), k, 5);
+    cv::line(img, cv::Point(x, 380), cv::Point(x, 600), k, 5);
+  }
+  ExtractOptions opt;
+  opt.max_bridge_gap_m = 0.5;  // (the rooms have no doors; the corridor is what is looked at)
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0, opt);
+  EXPECT_EQ(Corridors(fp), 1);
+  int long_ones = 0;
+  for (const auto& sp : fp.spaces) long_ones += cv::boundingRect(sp.rings[0]).width > 900;
+  EXPECT_EQ(long_ones, 1) << "the corridor runs the building's length";
 }
 
 TEST(PlanStages, PartitionsInLineAcrossANarrowCorridorDoNotCutIt) {

@@ -90,6 +90,7 @@ enum class Code : int {
   kPlanLabelsOutOfWalls = 1419,
   kPlanStairsCounted = 1420,
   kPlanScaleFused = 1421,
+  kPlanSplitAtNecks = 1422,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
