@@ -1337,8 +1337,11 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
 // walls on a line, but cutting between them parts nothing. Staircases (their flights' strips
 // joined on purpose) are left whole.
 cv::Mat1b SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat1i& ss, int n,
-                       const std::vector<FloorPlanPx::StairPx>& stairs, double s, double neck_m, int* count) {
+                       const std::vector<FloorPlanPx::StairPx>& stairs, double s, double neck_m, int* count,
+                       cv::Mat1b* along_rows, cv::Mat1b* along_cols) {
   cv::Mat1b cuts = cv::Mat1b::zeros(free_mask.size());
+  *along_rows = cv::Mat1b::zeros(free_mask.size());
+  *along_cols = cv::Mat1b::zeros(free_mask.size());
   const double r_core = 0.5 * neck_m * s;
   const double min_core_area = 1.0 * s * s;
   const int beyond = std::max(2, int(std::lround(0.8 * s)));
@@ -1503,7 +1506,8 @@ cv::Mat1b SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv
           const int np = parts_with_cores(trial);
           if (np <= parts) continue;
           m = trial, parts = np, cut = true, ++cut_here;
-          for (int t = -run[1]; t <= run[0]; ++t) cuts(p0 + d * t + pad.tl()) = 255;
+          cv::Mat1b& along = axis == 0 ? *along_rows : *along_cols;
+          for (int t = -run[1]; t <= run[0]; ++t) cuts(p0 + d * t + pad.tl()) = 255, along(p0 + d * t + pad.tl()) = 255;
         }
       }
     }
@@ -1940,9 +1944,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     }
     if (leaked) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
   }
+  cv::Mat1b neck_rows, neck_cols;  // the neck cuts, along the rows and the columns: doors
   if (opt.split_neck_m > 0) {
     int necks = 0;
-    const cv::Mat1b neck_cuts = SplitAtNecks(free_mask, sl, ss, n, fp.stairs, s, opt.split_neck_m, &necks);
+    const cv::Mat1b neck_cuts = SplitAtNecks(free_mask, sl, ss, n, fp.stairs, s, opt.split_neck_m, &necks, &neck_rows, &neck_cols);
     if (necks > 0) {
       free_mask &= ~neck_cuts;
       fp.cuts |= neck_cuts;
@@ -2089,6 +2094,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::Mat dc;
     // Gaps along the horizontal walls and along the vertical ones, each a thin run.
     cv::Mat1b gaps_h = bridges_h & ~stair_free, gaps_v = bridges_v & ~stair_free;
+    if (!neck_rows.empty()) gaps_h |= neck_rows, gaps_v |= neck_cols;  // a neck cut is a door's gap
     cv::morphologyEx(gaps_h, gaps_h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 1)));
     cv::morphologyEx(gaps_v, gaps_v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, 3)));
     cv::Mat1b gaps = gaps_h | gaps_v;

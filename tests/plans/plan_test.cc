@@ -720,6 +720,9 @@ TEST(PlanStages, ADoorGapLeftOpenIsCutAtItsNeck) {
     EXPECT_TRUE(b.br().y < 215 || b.y > 185) << "each on its own side of the wall: " << b;
   }
   EXPECT_GT(cv::countNonZero(fp.cuts(cv::Rect(498, 190, 40, 20))), 0) << "the cut lies in the door";
+  int doors_here = 0;
+  for (const auto& d : fp.doors) doors_here += !d.exit && std::abs(d.centre.y - 200) < 6 && std::abs(d.centre.x - 518) < 8;
+  EXPECT_EQ(doors_here, 1) << "and is the door between the two";
   opt.split_neck_m = 0;
   EXPECT_EQ(ExtractAt(img, 40.0, opt).spaces.size(), 1u);
 }

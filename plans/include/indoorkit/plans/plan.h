@@ -45,9 +45,10 @@ struct ExtractOptions {
   int min_label_px = 12;               ///< room labels lower than this (rectified px) are not read (~12 ms each)
   bool split_at_labels = true;         ///< a region holding several room labels is cut between them
   bool labels_out_of_walls = true;     ///< room labels whose blurred glyphs touch the walls are no walls
-  /// A region whose parts (each wider than a door) meet through a neck narrower than this is
-  /// two spaces joined through a door gap that was not closed: cut at the neck's middle. 0: off.
-  double split_neck_m = 1.1;
+  /// A region whose parts (each wider than a door) meet through a neck in a wall narrower than
+  /// this (in the free space: a drawn door less the ink's reach) is two spaces joined through a
+  /// door gap that was not closed: cut along the wall, a door. 0: off.
+  double split_neck_m = 1.3;
   /// The ink mask reaches past the drawn walls' faces (the camera's blur, the top-hat's response
   /// to a blurred edge, the contour through the border pixels' centres): each space is grown by
   /// this much into the walls round it, up to halfway to the next space.
