@@ -2188,6 +2188,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       }
       if (!dup) kept.push_back(d);
     }
+    int beneath_signs = 0, palest = 0;  // doors inferred (every room has one), for the report
     // Every room has a door. A room left with none, whose wall to a corridor a sign hangs over,
     // has it beneath the sign (hung over the door, it hides the whole gap, and the wall filled
     // through it closes the room): there, on the wall between the two, where the sign's
@@ -2240,11 +2241,107 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
           d.width_px = 0.9 * s;
           d.space_a = room;
           d.space_b = corridor;
+          d.confidence = 0.4;
           kept.push_back(d);
           ++doors_of[size_t(room)];
+          ++beneath_signs;
         }
       }
     }
+    // A room still without a door: its door is drawn, but no gap shows (at 9-12 px/m a
+    // door's leaf drawn closed along the wall, 0.025 m wide, blurs into a wall barely
+    // thinner than the rest; seed 16: ten rooms of a wing). It is where the wall between the
+    // room and its corridor is palest: along the wall (the pixels of neither within half a
+    // metre of both), the darkness summed across it over a door's width, at its least.
+    {
+      std::vector<int> doors_of(fp.spaces.size(), 0);
+      for (const auto& d : kept) {
+        if (d.space_a >= 0) ++doors_of[size_t(d.space_a)];
+        if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
+      }
+      const int reach = std::max(2, int(std::lround(0.5 * s)));
+      const int door_px = std::max(3, int(std::lround(0.9 * s)));
+      for (size_t room = 0; room < fp.spaces.size(); ++room) {
+        if (fp.spaces[room].kind != SpaceKind::kRoom || doors_of[room] > 0) continue;
+        const cv::Rect rb = Padded(cv::boundingRect(fp.spaces[room].rings[0]), reach, sl.size());
+        cv::Mat1b in_room(rb.size(), uchar(0));
+        std::map<int, cv::Mat1b> corridors;
+        for (int y = 0; y < rb.height; ++y)
+          for (int x = 0; x < rb.width; ++x) {
+            const int l = sl(rb.y + y, rb.x + x);
+            if (l <= 0) continue;
+            const int sp = space_of[size_t(l)];
+            if (sp == int(room)) {
+              in_room(y, x) = 255;
+            } else if (sp >= 0 && fp.spaces[size_t(sp)].kind == SpaceKind::kCorridor) {
+              auto it = corridors.find(sp);
+              if (it == corridors.end()) it = corridors.emplace(sp, cv::Mat1b(rb.size(), uchar(0))).first;
+              it->second(y, x) = 255;
+            }
+          }
+        if (corridors.empty()) continue;
+        cv::Mat1f d_room;
+        cv::distanceTransform(~in_room, d_room, cv::DIST_L2, cv::DIST_MASK_3);
+        struct Best { double score = 1e18; cv::Point2d centre; int corridor = -1; };
+        Best best;
+        for (const auto& [corridor, cm] : corridors) {
+          cv::Mat1f d_corr;
+          cv::distanceTransform(~cm, d_corr, cv::DIST_L2, cv::DIST_MASK_3);
+          // The wall between the two, and its axis.
+          cv::Mat1b wall = (d_room <= reach) & (d_corr <= reach) & ~in_room & ~cm;
+          const cv::Rect wb = cv::boundingRect(wall);
+          if (wb.area() == 0) continue;
+          const bool horiz = wb.width >= wb.height;
+          const int len = horiz ? wb.width : wb.height;
+          if (len < door_px + 2) continue;
+          // The darkness across the wall at each place along it (a sign's colour left out).
+          std::vector<double> across(size_t(len), 0.0);
+          std::vector<int> seen(size_t(len), 0);
+          for (int y = wb.y; y < wb.br().y; ++y)
+            for (int x = wb.x; x < wb.br().x; ++x) {
+              if (!wall(y, x) || e.colour(rb.y + y, rb.x + x)) continue;
+              const size_t k = size_t(horiz ? x - wb.x : y - wb.y);
+              across[k] += 1.0 - e.gray(rb.y + y, rb.x + x) / 255.0;
+              ++seen[k];
+            }
+          // Over a door's width, the least ink; places with no wall seen (a sign) are no door.
+          for (int k0 = 0; k0 + door_px <= len; ++k0) {
+            double sum = 0;
+            bool blind = false;
+            for (int k = k0; k < k0 + door_px; ++k) sum += across[size_t(k)], blind = blind || seen[size_t(k)] == 0;
+            if (blind || sum >= best.score) continue;
+            // The door's middle, on the wall's line (where the wall pixels lie across it).
+            const int km = k0 + door_px / 2;
+            double at = 0;
+            int n_at = 0;
+            for (int t = 0; t < (horiz ? wb.height : wb.width); ++t) {
+              const int x = horiz ? wb.x + km : wb.x + t, y = horiz ? wb.y + t : wb.y + km;
+              if (wall(y, x)) at += t, ++n_at;
+            }
+            if (n_at == 0) continue;
+            const double mid = at / n_at;
+            best.score = sum;
+            best.corridor = corridor;
+            best.centre = horiz ? cv::Point2d(rb.x + wb.x + km, rb.y + wb.y + mid) : cv::Point2d(rb.x + wb.x + mid, rb.y + wb.y + km);
+          }
+        }
+        if (best.corridor < 0) continue;
+        FloorPlanPx::DoorPx d;
+        d.centre = best.centre;
+        d.width_px = 0.9 * s;
+        d.space_a = int(room);
+        d.space_b = best.corridor;
+        d.confidence = 0.2;
+        kept.push_back(d);
+        ++doors_of[room];
+        ++palest;
+      }
+    }
+    if (report && beneath_signs + palest > 0)
+      report->Add(Code::kPlanDoorsInferred, Severity::kInfo, "doors", "",
+                  std::to_string(beneath_signs + palest) + " door(s) of rooms that showed none inferred: " + std::to_string(beneath_signs) +
+                      " beneath a sign on the wall to a corridor (confidence 0.4), " + std::to_string(palest) +
+                      " where that wall is palest (0.2)");
     std::sort(kept.begin(), kept.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
       return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
     });

@@ -319,7 +319,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     o.width_m = d.width_px * sim.scale;
     o.space_a = s.spaces[size_t(d.space_a)].id;
     o.space_b = d.space_b >= 0 ? s.spaces[size_t(d.space_b)].id : "";
-    o.provenance = {Source::kPlan, {name}, 0.6};
+    o.provenance = {Source::kPlan, {name}, d.confidence};
     s.openings.push_back(std::move(o));
   }
   int stair_no = 0;
@@ -378,7 +378,8 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
         cv::arrowedLine(ov, q[q.size() - 2], q.back(), cv::Scalar(0, 100, 0), 3, cv::LINE_AA, 0, 0.5);
     }
     for (const auto& d : fp.doors)
-      cv::circle(ov, d.centre, int(d.width_px / 2), d.exit ? cv::Scalar(0, 200, 0) : cv::Scalar(255, 0, 0), 3, cv::LINE_AA);
+      cv::circle(ov, d.centre, int(d.width_px / 2), d.exit ? cv::Scalar(0, 200, 0) : cv::Scalar(255, 0, 0), d.confidence < 0.5 ? 1 : 3,
+                 cv::LINE_AA);  // (thin: a door inferred, none seen)
     for (const auto& st : fp.stairs) {
       cv::rectangle(ov, st.box, cv::Scalar(200, 0, 200), 3);
       cv::putText(ov, std::to_string(st.steps), st.box.tl() + cv::Point(4, 30), cv::FONT_HERSHEY_SIMPLEX, 1.0, cv::Scalar(200, 0, 200), 2);

@@ -59,6 +59,7 @@ struct FloorPlanPx {
     double width_px = 0;
     int space_a = -1, space_b = -1;  // indices into spaces; -1 = outside
     bool exit = false;
+    double confidence = 0.6;  // a gap seen; less for a door inferred where none showed
   };
   std::vector<DoorPx> doors;
   struct StairPx {

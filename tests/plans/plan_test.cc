@@ -603,6 +603,32 @@ TEST(PlanStages, ADoorMostlyHiddenByASignBesideItIsADoor) {
   EXPECT_EQ(doors_here, 1);
 }
 
+TEST(PlanStages, ARoomWhoseDoorShowsNoGapHasItWhereItsWallIsPalest) {
+  // 40 px/m. A corridor over two rooms. The left room's door is a gap; the right room's is
+  // drawn with its leaf closed across the opening, as thick as the wall and a little paler,
+  // and shows no gap (as a door's leaf blurred at 10 px/m does). Every room has a door: the
+  // right room's is where its wall to the corridor is palest, at the leaf, inferred (a lower
+  // confidence).
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0);
+  cv::line(img, cv::Point(100, 300), cv::Point(400, 300), k, 5);
+  cv::line(img, cv::Point(436, 300), cv::Point(800, 300), k, 5);   // the left room's door, a gap
+  cv::line(img, cv::Point(836, 300), cv::Point(1100, 300), k, 5);
+  cv::line(img, cv::Point(800, 300), cv::Point(836, 300), cv::Scalar(90, 90, 90), 5);   // the right room's, its leaf closed
+  cv::line(img, cv::Point(600, 300), cv::Point(600, 600), k, 5);   // between the two rooms
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
+  int gap = 0, leaf = 0;
+  for (const auto& d : fp.doors) {
+    if (d.exit) continue;
+    if (std::abs(d.centre.y - 300) < 8 && std::abs(d.centre.x - 418) < 10 && d.confidence >= 0.5) ++gap;
+    if (std::abs(d.centre.y - 300) < 8 && std::abs(d.centre.x - 818) < 10 && d.confidence < 0.5) ++leaf;
+  }
+  EXPECT_EQ(gap, 1) << "the door seen";
+  EXPECT_EQ(leaf, 1) << "the door inferred at the leaf";
+  EXPECT_EQ(fp.doors.size(), 2u);
+}
+
 TEST(PlanStages, ARoomWhoseDoorASignHidesWhollyHasItBeneathTheSign) {
   // 40 px/m. A 2.5 m corridor over two rooms. The left room's only door is hidden wholly by a
   // sign hung over it (the wall shows on both sides, and is filled through): every room has a
@@ -772,7 +798,9 @@ TEST(PlanStages, PartitionsInLineAcrossANarrowCorridorDoNotCutIt) {
   const plans::FloorPlanPx fp = ExtractAt(Photographed(cv::Mat3f(img), 1.0, 1.5, 13), 40.0);
   EXPECT_EQ(fp.spaces.size(), 7u) << "three rooms on either side and the corridor";
   EXPECT_EQ(Corridors(fp), 1);
-  EXPECT_EQ(fp.doors.size(), 2u) << "the two doors into the corridor";
+  int seen = 0;
+  for (const auto& d : fp.doors) seen += d.confidence >= 0.5;
+  EXPECT_EQ(seen, 2) << "the two doors into the corridor (the other rooms' doors are inferred)";
   // Nothing bridged inside the corridor (the doors' bridges lie in its walls' lines).
   EXPECT_EQ(cv::countNonZero(fp.bridges(cv::Rect(110, 352, 980, 42))), 0);
 }

@@ -91,6 +91,7 @@ enum class Code : int {
   kPlanStairsCounted = 1420,
   kPlanScaleFused = 1421,
   kPlanSplitAtNecks = 1422,
+  kPlanDoorsInferred = 1423,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
