@@ -1329,12 +1329,14 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
 // at least); between two cores the widest path passes a saddle of the distance to the edge
 // (found by adding the region's pixels from the farthest inwards, a union-find joining them:
 // where two components holding cores meet). A saddle is a door when a line through it along
-// the rows or the columns (or a wall's thickness either side) runs free for less than the
-// neck's width, then on in the walls for half a metre either way (80 % of it), and cutting
-// that run parts the region in two, each with a core. Where a corridor is narrowed by a sign,
-// a door's leaf or a stub, a wall runs along the passage on one side at least, and the line
-// across is free again past that wall: no cut; a route's dashes down a corridor's middle are
-// walls on a line, but cutting between them parts nothing. Staircases (their flights' strips
+// the rows or the columns (or up to 0.2 m to either side) runs free for less than the neck's
+// width, ends in walls both ways and runs on in one of them for 0.8 m (80 % of it in a wall
+// of the network, thin across: a partition), and cutting that run parts the region in two,
+// each with a core. The other end may be a wall's face (a door beside a corner). Where a
+// corridor is narrowed by a sign, a door's leaf or a stub, a wall runs along the passage on
+// the other side, and the line across is free again past it: no cut; a label joined to a
+// wall is as thick as it is high; a route's dashes down a corridor's middle are no wall of
+// the network, and cutting between them parts nothing. Staircases (their flights' strips
 // joined on purpose) are left whole.
 cv::Mat1b SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat1i& ss, int n,
                        const std::vector<FloorPlanPx::StairPx>& stairs, double s, double neck_m, int* count,
