@@ -2254,7 +2254,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // door's leaf drawn closed along the wall, 0.025 m wide, blurs into a wall barely
     // thinner than the rest; seed 16: ten rooms of a wing). It is where the wall between the
     // room and its corridor is palest: along the wall (the pixels of neither within half a
-    // metre of both), the darkness summed across it over a door's width, at its least.
+    // metre of both), the darkness summed across it over a door's width, at its least. Then
+    // spaces that no exit can be reached from (a group of rooms, a room taken for a corridor
+    // for its length, a staircase: all with doors among themselves or none) are joined so to
+    // a space beyond the group, a corridor where one is beside them: every space has a way out.
     {
       std::vector<int> doors_of(fp.spaces.size(), 0);
       for (const auto& d : kept) {
@@ -2263,11 +2266,13 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       }
       const int reach = std::max(2, int(std::lround(0.5 * s)));
       const int door_px = std::max(3, int(std::lround(0.9 * s)));
-      for (size_t room = 0; room < fp.spaces.size(); ++room) {
-        if (fp.spaces[room].kind != SpaceKind::kRoom || doors_of[room] > 0) continue;
+      struct Best { double score = 1e18; cv::Point2d centre; int other = -1; };
+      // The palest door's place between `room` and a neighbour `allowed` takes.
+      auto palest_door = [&](size_t room, const std::function<bool(int)>& allowed) {
+        Best best;
         const cv::Rect rb = Padded(cv::boundingRect(fp.spaces[room].rings[0]), reach, sl.size());
         cv::Mat1b in_room(rb.size(), uchar(0));
-        std::map<int, cv::Mat1b> corridors;
+        std::map<int, cv::Mat1b> others;
         for (int y = 0; y < rb.height; ++y)
           for (int x = 0; x < rb.width; ++x) {
             const int l = sl(rb.y + y, rb.x + x);
@@ -2275,22 +2280,20 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             const int sp = space_of[size_t(l)];
             if (sp == int(room)) {
               in_room(y, x) = 255;
-            } else if (sp >= 0 && fp.spaces[size_t(sp)].kind == SpaceKind::kCorridor) {
-              auto it = corridors.find(sp);
-              if (it == corridors.end()) it = corridors.emplace(sp, cv::Mat1b(rb.size(), uchar(0))).first;
+            } else if (sp >= 0 && allowed(sp)) {
+              auto it = others.find(sp);
+              if (it == others.end()) it = others.emplace(sp, cv::Mat1b(rb.size(), uchar(0))).first;
               it->second(y, x) = 255;
             }
           }
-        if (corridors.empty()) continue;
+        if (others.empty()) return best;
         cv::Mat1f d_room;
         cv::distanceTransform(~in_room, d_room, cv::DIST_L2, cv::DIST_MASK_3);
-        struct Best { double score = 1e18; cv::Point2d centre; int corridor = -1; };
-        Best best;
-        for (const auto& [corridor, cm] : corridors) {
-          cv::Mat1f d_corr;
-          cv::distanceTransform(~cm, d_corr, cv::DIST_L2, cv::DIST_MASK_3);
+        for (const auto& [other, cm] : others) {
+          cv::Mat1f d_other;
+          cv::distanceTransform(~cm, d_other, cv::DIST_L2, cv::DIST_MASK_3);
           // The wall between the two, and its axis.
-          cv::Mat1b wall = (d_room <= reach) & (d_corr <= reach) & ~in_room & ~cm;
+          cv::Mat1b wall = (d_room <= reach) & (d_other <= reach) & ~in_room & ~cm;
           const cv::Rect wb = cv::boundingRect(wall);
           if (wb.area() == 0) continue;
           const bool horiz = wb.width >= wb.height;
@@ -2323,27 +2326,70 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             if (n_at == 0) continue;
             const double mid = at / n_at;
             best.score = sum;
-            best.corridor = corridor;
+            best.other = other;
             best.centre = horiz ? cv::Point2d(rb.x + wb.x + km, rb.y + wb.y + mid) : cv::Point2d(rb.x + wb.x + mid, rb.y + wb.y + km);
           }
         }
-        if (best.corridor < 0) continue;
+        return best;
+      };
+      auto add_door = [&](size_t room, const Best& best) {
         FloorPlanPx::DoorPx d;
         d.centre = best.centre;
         d.width_px = 0.9 * s;
         d.space_a = int(room);
-        d.space_b = best.corridor;
+        d.space_b = best.other;
         d.confidence = 0.2;
         kept.push_back(d);
         ++doors_of[room];
+        ++doors_of[size_t(best.other)];
         ++palest;
+      };
+      auto is_corridor = [&](int sp) { return fp.spaces[size_t(sp)].kind == SpaceKind::kCorridor; };
+      for (size_t room = 0; room < fp.spaces.size(); ++room) {
+        if (fp.spaces[room].kind != SpaceKind::kRoom || doors_of[room] > 0) continue;
+        const Best best = palest_door(room, is_corridor);
+        if (best.other >= 0) add_door(room, best);
+      }
+      // The groups of spaces the doors join; those without an exit are joined to a space
+      // beyond them, a door a group, the palest of the group's walls to its neighbours (to a
+      // corridor where one is beside the group). Not on a plan whose exits were all missed
+      // (no group has one: the building is not to be joined to itself).
+      std::vector<int> group(fp.spaces.size());
+      for (size_t k = 0; k < group.size(); ++k) group[k] = int(k);
+      std::function<int(int)> root = [&](int k) { return group[size_t(k)] == k ? k : group[size_t(k)] = root(group[size_t(k)]); };
+      for (const auto& d : kept)
+        if (d.space_a >= 0 && d.space_b >= 0) group[size_t(root(d.space_a))] = root(d.space_b);
+      std::vector<char> out(fp.spaces.size(), 0);
+      for (const auto& d : kept)
+        if (d.exit && d.space_a >= 0) out[size_t(root(d.space_a))] = 1;
+      const bool any_exit = std::find(out.begin(), out.end(), 1) != out.end();
+      for (int pass = 0; pass < 8 && any_exit; ++pass) {
+        bool added = false;
+        for (size_t g = 0; g < fp.spaces.size(); ++g) {
+          if (root(int(g)) != int(g) || out[g]) continue;
+          Best best;
+          size_t from = 0;
+          for (int corridor_only = 1; corridor_only >= 0 && best.other < 0; --corridor_only)
+            for (size_t room = 0; room < fp.spaces.size(); ++room) {
+              if (root(int(room)) != int(g)) continue;
+              const Best b = palest_door(room, [&](int sp) { return root(sp) != int(g) && (!corridor_only || is_corridor(sp)); });
+              if (b.other >= 0 && b.score < best.score) best = b, from = room;
+            }
+          if (best.other < 0) continue;
+          add_door(from, best);
+          const int other = root(best.other);
+          group[g] = other;
+          out[size_t(other)] = out[size_t(other)] || out[g];
+          added = true;
+        }
+        if (!added) break;
       }
     }
     if (report && beneath_signs + palest > 0)
       report->Add(Code::kPlanDoorsInferred, Severity::kInfo, "doors", "",
-                  std::to_string(beneath_signs + palest) + " door(s) of rooms that showed none inferred: " + std::to_string(beneath_signs) +
-                      " beneath a sign on the wall to a corridor (confidence 0.4), " + std::to_string(palest) +
-                      " where that wall is palest (0.2)");
+                  std::to_string(beneath_signs + palest) + " door(s) inferred where none showed: " + std::to_string(beneath_signs) +
+                      " of rooms beneath a sign on their wall to a corridor (confidence 0.4), " + std::to_string(palest) +
+                      " where the wall to a corridor (or beyond spaces no exit is reached from) is palest (0.2)");
     std::sort(kept.begin(), kept.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
       return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
     });

@@ -629,6 +629,33 @@ TEST(PlanStages, ARoomWhoseDoorShowsNoGapHasItWhereItsWallIsPalest) {
   EXPECT_EQ(fp.doors.size(), 2u);
 }
 
+TEST(PlanStages, RoomsJoinedOnlyToEachOtherAreJoinedToTheCorridor) {
+  // 40 px/m. A corridor with an exit, over two rooms that a door joins to each other; neither
+  // shows a door to the corridor (their wall to it is whole, paler over a door's width above
+  // the right room). Both have a door, but no exit can be reached from them: the pair is
+  // joined to the corridor where its wall to it is palest, once.
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0);
+  cv::line(img, cv::Point(100, 300), cv::Point(1100, 300), k, 5);                          // the corridor's wall
+  cv::line(img, cv::Point(800, 300), cv::Point(836, 300), cv::Scalar(90, 90, 90), 5);      // paler over 0.9 m
+  cv::line(img, cv::Point(600, 300), cv::Point(600, 430), k, 5);
+  cv::line(img, cv::Point(600, 466), cv::Point(600, 600), k, 5);                           // the rooms' door
+  cv::rectangle(img, cv::Rect(93, 180, 14, 40), cv::Scalar(250, 250, 250), cv::FILLED);     // the exit, 1 m,
+  cv::line(img, cv::Point(60, 200), cv::Point(300, 200), cv::Scalar(60, 160, 30), 6);       // an escape route through it
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
+  int exits = 0, between = 0, inferred = 0;
+  for (const auto& d : fp.doors) {
+    exits += d.exit;
+    between += !d.exit && std::abs(d.centre.x - 600) < 8 && std::abs(d.centre.y - 448) < 10;
+    inferred += !d.exit && d.confidence < 0.5 && std::abs(d.centre.y - 300) < 8 && std::abs(d.centre.x - 818) < 12;
+  }
+  EXPECT_EQ(exits, 1);
+  EXPECT_EQ(between, 1) << "the rooms' own door";
+  EXPECT_EQ(inferred, 1) << "the door to the corridor, inferred where the wall is palest";
+  EXPECT_EQ(fp.doors.size(), 3u);
+}
+
 TEST(PlanStages, ARoomWhoseDoorASignHidesWhollyHasItBeneathTheSign) {
   // 40 px/m. A 2.5 m corridor over two rooms. The left room's only door is hidden wholly by a
   // sign hung over it (the wall shows on both sides, and is filled through): every room has a
