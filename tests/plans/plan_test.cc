@@ -603,6 +603,14 @@ TEST(PlanStages, ADoorMostlyHiddenByASignBesideItIsADoor) {
   EXPECT_EQ(doors_here, 1);
 }
 
+// The doors (no exits) within dx, dy px of `at`: seen (a gap, confidence 0.5 and more) or inferred.
+int DoorsNear(const plans::FloorPlanPx& fp, cv::Point2d at, double dx, double dy, bool inferred) {
+  int n = 0;
+  for (const auto& d : fp.doors)
+    n += !d.exit && std::abs(d.centre.x - at.x) < dx && std::abs(d.centre.y - at.y) < dy && (d.confidence < 0.5) == inferred;
+  return n;
+}
+
 TEST(PlanStages, ARoomWhoseDoorShowsNoGapHasItWhereItsWallIsPalest) {
   // 40 px/m. A corridor over two rooms. The left room's door is a gap; the right room's is
   // drawn with its leaf closed across the opening, as thick as the wall and a little paler,
@@ -618,14 +626,8 @@ TEST(PlanStages, ARoomWhoseDoorShowsNoGapHasItWhereItsWallIsPalest) {
   cv::line(img, cv::Point(600, 300), cv::Point(600, 600), k, 5);   // between the two rooms
   const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
-  int gap = 0, leaf = 0;
-  for (const auto& d : fp.doors) {
-    if (d.exit) continue;
-    if (std::abs(d.centre.y - 300) < 8 && std::abs(d.centre.x - 418) < 10 && d.confidence >= 0.5) ++gap;
-    if (std::abs(d.centre.y - 300) < 8 && std::abs(d.centre.x - 818) < 10 && d.confidence < 0.5) ++leaf;
-  }
-  EXPECT_EQ(gap, 1) << "the door seen";
-  EXPECT_EQ(leaf, 1) << "the door inferred at the leaf";
+  EXPECT_EQ(DoorsNear(fp, {418, 300}, 10, 8, false), 1) << "the door seen";
+  EXPECT_EQ(DoorsNear(fp, {818, 300}, 10, 8, true), 1) << "the door inferred at the leaf";
   EXPECT_EQ(fp.doors.size(), 2u);
 }
 
@@ -644,15 +646,11 @@ TEST(PlanStages, RoomsJoinedOnlyToEachOtherAreJoinedToTheCorridor) {
   cv::line(img, cv::Point(60, 200), cv::Point(300, 200), cv::Scalar(60, 160, 30), 6);       // an escape route through it
   const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
-  int exits = 0, between = 0, inferred = 0;
-  for (const auto& d : fp.doors) {
-    exits += d.exit;
-    between += !d.exit && std::abs(d.centre.x - 600) < 8 && std::abs(d.centre.y - 448) < 10;
-    inferred += !d.exit && d.confidence < 0.5 && std::abs(d.centre.y - 300) < 8 && std::abs(d.centre.x - 818) < 12;
-  }
+  int exits = 0;
+  for (const auto& d : fp.doors) exits += d.exit;
   EXPECT_EQ(exits, 1);
-  EXPECT_EQ(between, 1) << "the rooms' own door";
-  EXPECT_EQ(inferred, 1) << "the door to the corridor, inferred where the wall is palest";
+  EXPECT_EQ(DoorsNear(fp, {600, 448}, 8, 10, false), 1) << "the rooms' own door";
+  EXPECT_EQ(DoorsNear(fp, {818, 300}, 12, 8, true), 1) << "the door to the corridor, inferred where the wall is palest";
   EXPECT_EQ(fp.doors.size(), 3u);
 }
 
