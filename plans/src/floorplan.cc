@@ -1338,10 +1338,9 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
 // wall is as thick as it is high; a route's dashes down a corridor's middle are no wall of
 // the network, and cutting between them parts nothing. Staircases (their flights' strips
 // joined on purpose) are left whole.
-cv::Mat1b SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat1i& ss, int n,
-                       const std::vector<FloorPlanPx::StairPx>& stairs, double s, double neck_m, int* count,
-                       cv::Mat1b* along_rows, cv::Mat1b* along_cols) {
-  cv::Mat1b cuts = cv::Mat1b::zeros(free_mask.size());
+void SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat1i& ss, int n,
+                  const std::vector<FloorPlanPx::StairPx>& stairs, double s, double neck_m, int* count,
+                  cv::Mat1b* along_rows, cv::Mat1b* along_cols) {
   *along_rows = cv::Mat1b::zeros(free_mask.size());
   *along_cols = cv::Mat1b::zeros(free_mask.size());
   const double r_core = 0.5 * neck_m * s;
@@ -1358,7 +1357,7 @@ cv::Mat1b SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv
   // The distance to the walls and the cores over the plan at once (a region's nearest pixel
   // not its own is a wall's: regions are parted by walls), and the regions with two cores.
   const cv::Rect roi = Padded(cv::boundingRect(free_mask), 1, free_mask.size());
-  if (roi.area() == 0) return cuts;
+  if (roi.area() == 0) return;
   cv::Mat1f gdt;
   cv::distanceTransform(free_mask(roi), gdt, cv::DIST_L2, cv::DIST_MASK_3);
   cv::Mat1i gcl, gcs;
@@ -1509,13 +1508,12 @@ cv::Mat1b SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv
           if (np <= parts) continue;
           m = trial, parts = np, cut = true, ++cut_here;
           cv::Mat1b& along = axis == 0 ? *along_rows : *along_cols;
-          for (int t = -run[1]; t <= run[0]; ++t) cuts(p0 + d * t + pad.tl()) = 255, along(p0 + d * t + pad.tl()) = 255;
+          for (int t = -run[1]; t <= run[0]; ++t) along(p0 + d * t + pad.tl()) = 255;
         }
       }
     }
     *count += cut_here > 0;
   }
-  return cuts;
 }
 
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
@@ -1949,8 +1947,9 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::Mat1b neck_rows, neck_cols;  // the neck cuts, along the rows and the columns: doors
   if (opt.split_neck_m > 0) {
     int necks = 0;
-    const cv::Mat1b neck_cuts = SplitAtNecks(free_mask, sl, ss, n, fp.stairs, s, opt.split_neck_m, &necks, &neck_rows, &neck_cols);
+    SplitAtNecks(free_mask, sl, ss, n, fp.stairs, s, opt.split_neck_m, &necks, &neck_rows, &neck_cols);
     if (necks > 0) {
+      const cv::Mat1b neck_cuts = neck_rows | neck_cols;
       free_mask &= ~neck_cuts;
       fp.cuts |= neck_cuts;
       n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
@@ -2197,18 +2196,20 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // middle is (a 1 m sign over a 0.9 m door: its middle within half a metre of the door's
     // about half the time; seeds 1-40: 43 of 85 such doors matched a true one; without it
     // the room has no way in for routing).
+    // (The doors each space has so far, kept up as doors are inferred; half a metre, the
+    // reach of both rules below across a wall.)
+    std::vector<int> doors_of(fp.spaces.size(), 0);
+    for (const auto& d : kept) {
+      if (d.space_a >= 0) ++doors_of[size_t(d.space_a)];
+      if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
+    }
+    const int reach = std::max(2, int(std::lround(0.5 * s)));
     {
-      std::vector<int> doors_of(fp.spaces.size(), 0);
-      for (const auto& d : kept) {
-        if (d.space_a >= 0) ++doors_of[size_t(d.space_a)];
-        if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
-      }
       // The signs on the plan's box only (the rest of the sheet holds the legend's).
       const cv::Rect plan = pr.box & cv::Rect(0, 0, sl.cols, sl.rows);
       cv::Mat1i bl, bs;
       cv::Mat bc;
       const int bn = cv::connectedComponentsWithStats(signs(plan), bl, bs, bc, 8, CV_32S);
-      const int reach = std::max(2, int(std::lround(0.5 * s)));
       for (int k = 1; k < bn; ++k) {
         const cv::Rect r = cv::Rect(bs(k, cv::CC_STAT_LEFT), bs(k, cv::CC_STAT_TOP), bs(k, cv::CC_STAT_WIDTH),
                                     bs(k, cv::CC_STAT_HEIGHT)) + plan.tl();
@@ -2259,12 +2260,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // for its length, a staircase: all with doors among themselves or none) are joined so to
     // a space beyond the group, a corridor where one is beside them: every space has a way out.
     {
-      std::vector<int> doors_of(fp.spaces.size(), 0);
-      for (const auto& d : kept) {
-        if (d.space_a >= 0) ++doors_of[size_t(d.space_a)];
-        if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
-      }
-      const int reach = std::max(2, int(std::lround(0.5 * s)));
       const int door_px = std::max(3, int(std::lround(0.9 * s)));
       struct Best { double score = 1e18; cv::Point2d centre; int other = -1; };
       // The palest door's place between `room` and a neighbour `allowed` takes.
@@ -2363,10 +2358,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       for (const auto& d : kept)
         if (d.exit && d.space_a >= 0) out[size_t(root(d.space_a))] = 1;
       const bool any_exit = std::find(out.begin(), out.end(), 1) != out.end();
+      // (A group that found no door finds none again until a group joins it.)
+      std::vector<char> stuck(fp.spaces.size(), 0);
       for (int pass = 0; pass < 8 && any_exit; ++pass) {
         bool added = false;
         for (size_t g = 0; g < fp.spaces.size(); ++g) {
-          if (root(int(g)) != int(g) || out[g]) continue;
+          if (root(int(g)) != int(g) || out[g] || stuck[g]) continue;
           Best best;
           size_t from = 0;
           for (int corridor_only = 1; corridor_only >= 0 && best.other < 0; --corridor_only)
@@ -2375,10 +2372,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
               const Best b = palest_door(room, [&](int sp) { return root(sp) != int(g) && (!corridor_only || is_corridor(sp)); });
               if (b.other >= 0 && b.score < best.score) best = b, from = room;
             }
-          if (best.other < 0) continue;
+          if (best.other < 0) {
+            stuck[g] = 1;
+            continue;
+          }
           add_door(from, best);
           const int other = root(best.other);
           group[g] = other;
+          stuck[size_t(other)] = 0;
           out[size_t(other)] = out[size_t(other)] || out[g];
           added = true;
         }
