@@ -1516,6 +1516,40 @@ void SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat
   }
 }
 
+std::vector<cv::Point2d> PixelSetBoundary(const std::vector<cv::Point>& ring, bool hole, double d) {
+  std::vector<cv::Point2d> v;
+  for (const auto& p : ring)
+    if (v.empty() || cv::Point2d(p) != v.back()) v.emplace_back(p);
+  while (v.size() > 1 && v.front() == v.back()) v.pop_back();
+  const size_t n = v.size();
+  if (n < 3) return v;
+  double a2 = 0;
+  for (size_t i = 0; i < n; ++i) a2 += v[i].x * v[(i + 1) % n].y - v[(i + 1) % n].x * v[i].y;
+  // With the left normal (-dy, dx), a ring of positive signed area has it pointing inwards.
+  const double out = ((a2 > 0) != hole) ? -d : d;
+  auto normal = [](const cv::Point2d& a, const cv::Point2d& b) {
+    const cv::Point2d e = b - a;
+    const double l = std::hypot(e.x, e.y);
+    return cv::Point2d(-e.y / l, e.x / l);
+  };
+  std::vector<cv::Point2d> o;
+  o.reserve(n + 4);
+  for (size_t i = 0; i < n; ++i) {
+    const cv::Point2d& p = v[(i + n - 1) % n];
+    const cv::Point2d& c = v[i];
+    const cv::Point2d& q = v[(i + 1) % n];
+    const cv::Point2d n1 = normal(p, c), n2 = normal(c, q);
+    const double k = 1 + n1.dot(n2);
+    if (k > 0.5) {
+      o.push_back(c + (n1 + n2) * (out / k));
+    } else {
+      o.push_back(c + n1 * out);
+      o.push_back(c + n2 * out);
+    }
+  }
+  return o;
+}
+
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_per_m, const ExtractOptions& opt,
                              Report* report) {
   opt.Check();

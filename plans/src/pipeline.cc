@@ -261,7 +261,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     out.provenance = {Source::kPlan, {name}, 0.7};
     for (size_t r = 0; r < sp.rings.size(); ++r) {
       Ring ring;
-      for (const auto& p : sp.rings[r]) ring.push_back(sim.Apply(cv::Point2d(p)));
+      for (const auto& p : plans::PixelSetBoundary(sp.rings[r], r > 0)) ring.push_back(sim.Apply(p));
       ring = RemoveDuplicateVertices(ring, 1e-6);
       // A pixel contour can pinch (pass one pixel twice): keep its largest simple loop.
       if (RingSelfIntersects(ring)) {

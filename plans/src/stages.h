@@ -95,6 +95,14 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt);
 /// each word's box as the joining leaves it (widened by `join` either side).
 std::vector<cv::Rect> JoinedWords(const cv::Mat1b& glyphs, int join);
 
+/// The edge of the pixel set a pixel contour bounds. A contour (findContours, a ring of
+/// FloorPlanPx::SpacePx) runs through the centres of its region's border pixels; the region's
+/// own edge lies half a pixel further out. Every edge of the ring is moved `d` px away from
+/// the region (outwards for an outline, into the hole for a hole), so that a 60 x 60 px room
+/// is 60 px wide, not 59 (rooms came out 3 % small on seeds 1-40). Sharp turns (a one-pixel
+/// spur runs out and back) are bevelled rather than mitred.
+std::vector<cv::Point2d> PixelSetBoundary(const std::vector<cv::Point>& ring, bool hole, double d = 0.5);
+
 /// Walls, bridges, outline and spaces at the given scale (0: the region's estimate).
 FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& region, double px_per_m,
                              const ExtractOptions& opt, Report* report);

@@ -353,6 +353,46 @@ TEST(PlanStages, SpacesReachTheDrawnWallFaces) {
   EXPECT_GE(worst_side(0.0), 1.0);
 }
 
+double RingArea(const std::vector<cv::Point2d>& r) {
+  double a2 = 0;
+  for (size_t i = 0; i < r.size(); ++i) a2 += r[i].x * r[(i + 1) % r.size()].y - r[(i + 1) % r.size()].x * r[i].y;
+  return std::abs(a2) / 2;
+}
+
+TEST(PlanStages, ASpacesOutlineHasTheAreaOfItsPixels) {
+  // The contour of a 60 x 40 px region runs through its border pixels' centres (59 x 39 px);
+  // the outline taken for the space is the region's edge, 60 x 40, and a hole of 10 x 10
+  // pixels inside it keeps its 100 px (but for its corners: the hole's contour cuts them).
+  cv::Mat1b m = cv::Mat1b::zeros(80, 100);
+  m(cv::Rect(20, 20, 60, 40)).setTo(255);
+  m(cv::Rect(40, 30, 10, 10)).setTo(0);
+  std::vector<std::vector<cv::Point>> cs;
+  std::vector<cv::Vec4i> hier;
+  cv::findContours(m, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+  ASSERT_EQ(cs.size(), 2u);
+  for (size_t c = 0; c < cs.size(); ++c) {
+    const bool hole = hier[c][3] >= 0;
+    std::vector<cv::Point2d> raw(cs[c].begin(), cs[c].end());
+    const auto edge = plans::PixelSetBoundary(cs[c], hole);
+    if (hole) {
+      EXPECT_NEAR(RingArea(raw), 11.0 * 11.0 - 2, 1e-9);  // the room's pixels round the hole
+      EXPECT_NEAR(RingArea(edge), 100.0 - 1, 1e-6);  // four half-pixel corners cut
+    } else {
+      EXPECT_NEAR(RingArea(raw), 59.0 * 39.0, 1e-9);
+      EXPECT_NEAR(RingArea(edge), 2400.0, 1e-9);
+    }
+  }
+  // An L of pixels and a one-pixel spur: the L's area, and the spur's within a pixel.
+  cv::Mat1b l = cv::Mat1b::zeros(80, 100);
+  l(cv::Rect(10, 10, 30, 10)).setTo(255);
+  l(cv::Rect(10, 20, 10, 20)).setTo(255);
+  l(cv::Rect(40, 14, 12, 1)).setTo(255);
+  cv::findContours(l, cs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  ASSERT_EQ(cs.size(), 1u);
+  const double a = RingArea(plans::PixelSetBoundary(cs[0], false));
+  EXPECT_NEAR(a, 300 + 200 + 12, 1.0);
+}
+
 TEST(PlanStages, AThinStubInARoomStaysInItsOutline) {
   // A partition 2 px thick (a scan, no blur) that stops halfway across a room has the room on
   // both sides. Grown back to the walls' faces from both sides, the room would swallow it, and
