@@ -457,6 +457,17 @@ void LayoutMaker::PlaceFixed(int count, bool elevator) {
     const int pos = rng_.B(0.5) ? along0 : along1 - total;
     const int s0 = std::clamp(pos, along0, along1 - total);
     IRect sr = c.horizontal ? IRect{s0, c.b.y0, s0 + width, c.b.y1} : IRect{c.b.x0, s0, c.b.x1, s0 + width};
+    // Flights across a band much deeper than the staircase needs (a block of rooms 30 m
+    // deep) take only the staircase's depth from the corridor side, closed by a wall; the
+    // rest of the band stays for rooms. (The whole depth made stair halls 25 m long.)
+    const int stair_depth = Px(need_len);
+    const bool capped = across_band && M(depth) > need_len + 3.0;
+    if (capped) {
+      int& lo = c.horizontal ? sr.y0 : sr.x0;
+      int& hi = c.horizontal ? sr.y1 : sr.x1;
+      if (c.side < 0) hi = lo + stair_depth;
+      else lo = hi - stair_depth;
+    }
     // The band must be a full rectangle there.
     bool ok = true;
     for (int y = sr.y0; y < sr.y1 && ok; ++y)
@@ -477,6 +488,14 @@ void LayoutMaker::PlaceFixed(int count, bool elevator) {
     } else {
       f.walls.push_back({{sr.x0, sr.y0 - tc_, sr.x1, sr.y0}, true});
       f.walls.push_back({{sr.x0, sr.y1, sr.x1, sr.y1 + tc_}, true});
+    }
+    if (capped) {  // the far end, across the band
+      if (c.horizontal)
+        f.walls.push_back(c.side < 0 ? WallRec{{sr.x0 - tc_, sr.y1, sr.x1 + tc_, sr.y1 + tc_}, true}
+                                     : WallRec{{sr.x0 - tc_, sr.y0 - tc_, sr.x1 + tc_, sr.y0}, true});
+      else
+        f.walls.push_back(c.side < 0 ? WallRec{{sr.x1, sr.y0 - tc_, sr.x1 + tc_, sr.y1 + tc_}, false}
+                                     : WallRec{{sr.x0 - tc_, sr.y0 - tc_, sr.x0, sr.y1 + tc_}, false});
     }
     // Drawing: origin at the corridor side.
     StairDrawing& d = f.drawing;

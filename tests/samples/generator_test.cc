@@ -164,5 +164,23 @@ TEST(Generator, ManySeedsAllValid) {
   }
 }
 
+// A staircase with its flights across a band of rooms takes the depth it needs, not the
+// band's: 30 m deep blocks once made stair halls of 80 m2 (seeds 3, 8, 14, 23-26; 28 has
+// its flights along a band 5.5 m deep, 34 m2).
+TEST(Generator, StaircasesAreTheSizeOfAStaircase) {
+  int stairs = 0;
+  for (const uint64_t seed : {3, 8, 14, 23, 24, 25, 26, 28}) {
+    const auto w = Make(seed);
+    for (const auto& st : w.building.storeys)
+      for (const auto& sp : st.spaces) {
+        if (sp.kind != SpaceKind::kStairs) continue;
+        ++stairs;
+        EXPECT_LE(Area(sp.polygon), 40.0) << "seed " << seed << " " << sp.id;
+        EXPECT_GE(Area(sp.polygon), 6.0) << "seed " << seed << " " << sp.id;
+      }
+  }
+  EXPECT_GE(stairs, 8);
+}
+
 }  // namespace
 }  // namespace indoorkit
