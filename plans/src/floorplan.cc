@@ -1349,10 +1349,14 @@ void SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat
   const int max_run = int(std::floor(neck_m * s));
   const int reach = std::max(1, int(std::lround(0.2 * s)));
   const int max_thick = std::max(4, int(std::lround(0.45 * s)));  // a partition, across (blurred)
+  // A staircase's region is not cut (its walking line and landings make necks), unless it
+  // leaked into a larger space: then only not across its flights.
   std::vector<char> stair_region(size_t(n), 0);
+  std::vector<cv::Rect> flights;
   for (const auto& st : stairs) {
     const int l = sl(st.Centre());
-    if (l > 0) stair_region[size_t(l)] = 1;
+    if (l > 0 && !st.leaked) stair_region[size_t(l)] = 1;
+    if (st.leaked) flights.push_back(Padded(st.box, int(std::lround(0.3 * s)), free_mask.size()));
   }
   // The distance to the walls and the cores over the plan at once (a region's nearest pixel
   // not its own is a wall's: regions are parted by walls), and the regions with two cores.
@@ -1500,7 +1504,8 @@ void SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat
             }
             wall = wall || (on >= 0.8 * beyond && thin >= 0.8 * beyond);
           }
-          const bool ok = blocked && wall;
+          const bool ok = blocked && wall &&
+                          std::none_of(flights.begin(), flights.end(), [&](const cv::Rect& f) { return f.contains(p0 + pad.tl()); });
           if (!ok || run[0] + run[1] + 1 > max_run) continue;
           cv::Mat1b trial = m.clone();
           for (int t = -run[1]; t <= run[0]; ++t) trial(p0 + d * t) = 0;
@@ -1904,6 +1909,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (again) continue;
       FloorPlanPx::StairPx st;
       st.box = flights;
+      st.run_x = run_x;
       const int land = int(std::lround(1.5 * s)), side = int(std::lround(0.4 * s));
       st.reach = run_x ? cv::Rect(flights.x - land, flights.y - side, flights.width + 2 * land, flights.height + 2 * side)
                        : cv::Rect(flights.x - side, flights.y - land, flights.width + 2 * side, flights.height + 2 * land);
@@ -1965,19 +1971,13 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // corner a sign hides, or fused with the treads in the ink; more of the region outside
     // the flights' reach than in it) takes its treads back: the corridor is not to take the
     // staircase's shape. (A stair room drawn as a long strip is taken so too.)
-    bool leaked = false;
     for (auto& st : fp.stairs) {
       const int l = sl(st.Centre());
-      if (l <= 0) continue;
-      const cv::Rect r = st.reach;
-      const int in_reach = cv::countNonZero(sl(r) == l);
-      st.leaked = ss(l, cv::CC_STAT_AREA) > 2 * in_reach;
-      if (!st.leaked) continue;
-      free_mask(r) = fp.inside(r) & ~(walls(r) | fp.bridges(r)) & ~fp.cuts(r);
-      leaked = true;
+      st.leaked = l > 0 && ss(l, cv::CC_STAT_AREA) > 2 * cv::countNonZero(sl(st.reach) == l);
     }
-    if (leaked) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
   }
+  // (A leaked staircase is first cut off at its door's neck, like two rooms joined through a
+  // door gap; only one still leaked afterwards takes its treads back.)
   cv::Mat1b neck_rows, neck_cols;  // the neck cuts, along the rows and the columns: doors
   if (opt.split_neck_m > 0) {
     int necks = 0;
@@ -1992,6 +1992,84 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
                     std::to_string(necks) + " region(s) cut where two parts wider than a door meet through a neck narrower than " +
                         FormatFixed(opt.split_neck_m, 2) + " m (a door gap not closed)");
     }
+  }
+  {
+    // A staircase is closed in its room: from the flights outwards, each side to the first
+    // line that is mostly wall or sign (a door's gap at most), no farther than 3.2 m along
+    // the run and 0.8 m across it; the free pixels left on those lines are cut (doors' gaps,
+    // as the neck cuts), and the room is one space (its walking line's loop and landings'
+    // lines part it no more). Kept when the staircase is not leaked afterwards; one that
+    // still is takes its treads back.
+    const cv::Mat1b closing = walls | fp.bridges | e.colour;
+    const int min_gap = std::max(2, int(std::lround(0.25 * s)));
+    std::vector<cv::Mat1b> closed_by(fp.stairs.size());  // the cuts round each room closed
+    std::vector<cv::Rect> room_of(fp.stairs.size());
+    for (size_t i = 0; i < fp.stairs.size(); ++i) {
+      const auto& st = fp.stairs[i];
+      cv::Rect room = st.box;
+      bool ok = true;
+      for (int side = 0; side < 4 && ok; ++side) {
+        const bool along_x = side < 2;  // the side moves along x (left, right), else y (up, down)
+        const int limit = int(std::lround((along_x == st.run_x ? 3.2 : 0.8) * s));
+        const int sign = side % 2 == 0 ? -1 : 1;
+        bool stop = false;
+        for (int k = 1; k <= limit && !stop; ++k) {
+          const cv::Rect line = along_x ? cv::Rect(sign < 0 ? room.x - k : room.br().x - 1 + k, room.y, 1, room.height)
+                                        : cv::Rect(room.x, sign < 0 ? room.y - k : room.br().y - 1 + k, room.width, 1);
+          if ((line & cv::Rect(0, 0, walls.cols, walls.rows)) != line) break;
+          if (cv::countNonZero(closing(line)) < 0.6 * line.area()) continue;
+          // (A wall with a door in it leaves one gap; the top of a walking line's loop, a
+          // landing's outline inside the room, two: one either side.)
+          int gaps = 0, run = 0;
+          for (int t = 0; t <= line.area(); ++t) {
+            const bool open = t < line.area() && !closing(along_x ? cv::Point(line.x, line.y + t) : cv::Point(line.x + t, line.y));
+            if (open) ++run;
+            else gaps += run >= min_gap, run = 0;
+          }
+          if (gaps > 1) continue;
+          stop = true;
+          const int grow = k - 1;
+          (along_x ? room.width : room.height) += grow;
+          if (sign < 0) (along_x ? room.x : room.y) -= grow;
+        }
+        ok = stop;
+      }
+      if (!ok) continue;
+      // The free pixels on the lines round the room, over its final extent (a side's gap
+      // beside a corner the next side moved past is cut too).
+      const cv::Rect ring = Padded(room, 1, free_mask.size());
+      cv::Mat1b c = cv::Mat1b::zeros(free_mask.size());
+      c(ring) |= free_mask(ring);
+      c(room).setTo(0);
+      free_mask &= ~c;
+      fp.cuts |= c;
+      closed_by[i] = c;
+      room_of[i] = room;
+    }
+    if (std::any_of(closed_by.begin(), closed_by.end(), [](const cv::Mat1b& c) { return !c.empty(); }))
+      n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+    bool relabel = false;
+    for (size_t i = 0; i < fp.stairs.size(); ++i) {
+      auto& st = fp.stairs[i];
+      const int l = sl(st.Centre());
+      const cv::Rect r = st.reach;
+      const bool leaked_now = l > 0 && ss(l, cv::CC_STAT_AREA) > 2 * cv::countNonZero(sl(r) == l);
+      if (!closed_by[i].empty()) {
+        if (leaked_now) {  // the room did not close: no doors there
+          free_mask |= closed_by[i];
+          fp.cuts &= ~closed_by[i];
+          relabel = true;
+        } else {  // it closed: one space, its walking line and landings' lines inside it
+          free_mask(room_of[i]) = fp.inside(room_of[i]) & ~fp.cuts(room_of[i]);
+          relabel = true;
+        }
+      }
+      st.leaked = st.leaked && leaked_now;
+      if (!st.leaked) continue;
+      free_mask(r) = fp.inside(r) & ~(walls(r) | fp.bridges(r)) & ~fp.cuts(r);
+      relabel = true;
+    }
+    if (relabel) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
   }
   const double min_area_px = opt.min_space_area_m2 * s * s;
   // Local wall thickness, to tell courtyards (all exterior walls around) from rooms.
@@ -2101,6 +2179,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   if (const char* dd = std::getenv("INDOORKIT_DEBUG_DIR")) {
     const std::string d(dd);
     cv::imwrite(d + "/walls.png", walls);
+    cv::imwrite(d + "/free.png", free_mask);
     cv::imwrite(d + "/bridges.png", fp.bridges);
     cv::imwrite(d + "/cuts.png", fp.cuts);
     cv::imwrite(d + "/inside.png", fp.inside);

@@ -65,6 +65,7 @@ struct FloorPlanPx {
   struct StairPx {
     cv::Rect box;     // the flights
     cv::Rect reach;   // the flights and their landings (the staircase's pieces are joined in it)
+    bool run_x = true;    // the treads follow one another along x (else along y)
     bool leaked = false;  // run into a larger space through a door not closed: treads kept as walls
     int steps = 0;    // counted treads of all flights
     int space = -1;   // index into spaces

@@ -1311,6 +1311,31 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
   }
 }
 
+// Staircases whose door the bridging left open, run into the corridor: seed 15 (ru), a
+// sign over the stair room's corner beside its door and the you-are-here label across its
+// flights; seed 38 (fr), a sign over its door. Each is closed in its room (its sides the
+// first lines of wall round the flights) and is one space, the staircase drawn.
+TEST(PlanPipeline, AStaircaseOpenToTheCorridorIsClosedInItsRoom) {
+  for (const uint64_t seed : {15, 38}) {
+    samples::WorldOptions wo;
+    wo.seed = seed;
+    const GeneratedRun g = RunOnGeneratedWorld(wo, nullptr);
+    auto stairs_only = [](Building b) {
+      for (auto& st : b.storeys)
+        st.spaces.erase(std::remove_if(st.spaces.begin(), st.spaces.end(),
+                                       [](const Space& sp) { return sp.kind != SpaceKind::kStairs; }),
+                        st.spaces.end());
+      return b;
+    };
+    EvalOptions eo;
+    eo.predicted_storeys_only = true;
+    const EvalResult r = Evaluate(stairs_only(g.world.building), stairs_only(g.result.building), eo);
+    EXPECT_EQ(r.spaces.true_count, 1) << "seed " << seed;
+    EXPECT_EQ(r.spaces.matched, r.spaces.true_count) << "seed " << seed << ": the staircase at IoU >= 0.5";
+    EXPECT_GE(r.spaces.mean_iou, 0.7) << "seed " << seed;
+  }
+}
+
 TEST(PlanPipeline, SpecksUnderTheSignsDoNotCutTheCorridors) {
   // Seed 32 (cad): the blurred rim of a sign hung on a corridor wall leaves specks of ink
   // joined to the walls through the sign; prolonged across the corridor, their ends cut it
