@@ -1922,8 +1922,61 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     }
   }
 
+  // Elevators and shafts: a box 0.9-3.5 m across crossed corner to corner. The cross's
+  // strokes are the walls' pixels no axis-parallel run of 1 m holds (drawn thick and
+  // blurred, a diagonal holds runs of half a metre); those that lie along both diagonals of
+  // their bounding box, thin, are an X and go back to the free space (its four triangles
+  // were rooms of 1 m2, or dropped). The space there is an elevator (a shaft under 2.5 m2).
+  std::vector<cv::Rect> crossed;
+  cv::Mat1b cross_free = cv::Mat1b::zeros(walls.size());
+  {
+    const cv::Rect roi = Padded(pr.box, 2, walls.size());
+    const int kl = std::max(9, int(std::lround(1.0 * s)));
+    cv::Mat1b axis_h, axis_v;
+    cv::morphologyEx(walls(roi), axis_h, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kl, 1)));
+    cv::morphologyEx(walls(roi), axis_v, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, kl)));
+    const cv::Mat1b axis_runs = axis_h | axis_v;
+    cv::Mat1b axis;
+    cv::dilate(axis_runs, axis, cv::Mat());
+    const cv::Mat1b diag = walls(roi) & ~axis;
+    cv::Mat1i dl, ds;
+    cv::Mat dc;
+    const int dn = cv::connectedComponentsWithStats(diag, dl, ds, dc, 8, CV_32S);
+    const int near = std::max(2, int(std::lround(0.08 * s)));
+    for (int i = 1; i < dn; ++i) {
+      const cv::Rect b(ds(i, cv::CC_STAT_LEFT), ds(i, cv::CC_STAT_TOP), ds(i, cv::CC_STAT_WIDTH), ds(i, cv::CC_STAT_HEIGHT));
+      if (std::min(b.width, b.height) < 0.9 * s || std::max(b.width, b.height) > 3.5 * s) continue;
+      if (b.width > 1.8 * b.height || b.height > 1.8 * b.width) continue;
+      // Along both diagonals, from a fifth to four fifths of the way: the cross's pixels.
+      int on = 0, samples = 0;
+      for (int d = 0; d < 2; ++d)
+        for (double t = 0.2; t <= 0.8; t += 0.05) {
+          const cv::Point p(b.x + int(std::lround(t * (b.width - 1))),
+                            d == 0 ? b.y + int(std::lround(t * (b.height - 1))) : b.y + int(std::lround((1 - t) * (b.height - 1))));
+          ++samples;
+          bool hit = false;
+          for (int dy = -near; dy <= near && !hit; ++dy)
+            for (int dx = -near; dx <= near && !hit; ++dx) {
+              const cv::Point q(p.x + dx, p.y + dy);
+              hit = q.x >= 0 && q.y >= 0 && q.x < dl.cols && q.y < dl.rows && dl(q) == i;
+            }
+          on += hit;
+        }
+      // (And thin: two strokes, not a blot of ink.)
+      const double stroke = 2.0 * std::hypot(b.width, b.height);
+      if (on < 0.9 * samples || ds(i, cv::CC_STAT_AREA) > stroke * std::max(4.0, 0.3 * s)) continue;
+      crossed.push_back(b + roi.tl());
+      // Freed: what no axis-parallel run holds within 0.3 m of it (its ends where they meet
+      // the box's walls too).
+      const cv::Rect near_box = Padded(b, int(std::lround(0.3 * s)), roi.size());
+      cross_free(near_box + roi.tl()) |= walls(near_box + roi.tl()) & ~axis_runs(near_box);
+      // (The bridging took the X's arms for walls broken off and joined them: not within it.)
+      fp.bridges(b + roi.tl()).setTo(0);
+    }
+  }
+
   // Spaces: free regions inside the outline.
-  cv::Mat1b free_mask = fp.inside & ~((walls & ~stair_free) | fp.bridges);
+  cv::Mat1b free_mask = fp.inside & ~((walls & ~stair_free & ~cross_free) | fp.bridges);
   {
     std::vector<cv::Rect> stair_boxes;
     for (const auto& st : fp.stairs) stair_boxes.push_back(st.box);
@@ -2106,7 +2159,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             grown(roi.y + y, roi.x + x) = region_of[size_t(glab(y, x))];
     }
   }
-  int dropped = 0, courtyards = 0;
+  int dropped = 0, courtyards = 0, elevators = 0;
   std::vector<int> space_of(size_t(n), -1);
   for (int i = 1; i < n; ++i) {
     const int area = ss(i, cv::CC_STAT_AREA);
@@ -2159,6 +2212,13 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     }
     if (sp.rings.empty()) continue;
     sp.kind = sp.area_px / (sp.width_px * sp.width_px) > opt.corridor_elongation ? SpaceKind::kCorridor : SpaceKind::kRoom;
+    // (The cross's ends are lost to the walls it meets: its box is half the space's area. A
+    // cross in a larger space is something drawn in a room.)
+    for (const cv::Rect& x : crossed)
+      if (sl(x.y + x.height / 2, x.x + x.width / 2) == i && sp.area_px <= 3.0 * x.area()) {
+        sp.kind = sp.area_px >= 2.5 * s * s ? SpaceKind::kElevator : SpaceKind::kShaft;
+        ++elevators;
+      }
     for (auto& st : fp.stairs) {
       // (A staircase run into a corridor through a door not closed leaves it its kind.)
       if (sl(st.Centre()) == i && !st.leaked) {
@@ -2172,6 +2232,9 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   if (report && dropped)
     report->Add(Code::kPlanSpaceDropped, Severity::kInfo, "spaces", "",
                 std::to_string(dropped) + " regions below " + FormatFixed(opt.min_space_area_m2, 2) + " m2 not taken as spaces");
+  if (report && elevators)
+    report->Add(Code::kPlanElevators, Severity::kInfo, "spaces", "",
+                std::to_string(elevators) + " box(es) crossed corner to corner taken as elevators or shafts");
   if (report && courtyards)
     report->Add(Code::kPlanCourtyard, Severity::kInfo, "spaces", "", std::to_string(courtyards) + " courtyard(s)");
 

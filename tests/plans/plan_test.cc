@@ -393,6 +393,39 @@ TEST(PlanStages, ASpacesOutlineHasTheAreaOfItsPixels) {
   EXPECT_NEAR(a, 300 + 200 + 12, 1.0);
 }
 
+TEST(PlanStages, ABoxCrossedCornerToCornerIsAnElevator) {
+  // A 16 x 9 m building at 20 px/m: two rooms above a corridor, and between them a lift
+  // shaft 2.2 x 2.0 m drawn as a box with an X, as plans draw lifts and shafts. The X's four
+  // triangles (1.1 m2 each) are no rooms: the box is one space, an elevator.
+  cv::Mat3f img(600, 900, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 320, 180), k, 5);
+  cv::line(img, cv::Point(100, 190), cv::Point(420, 190), k, 3);  // the corridor's wall
+  cv::line(img, cv::Point(220, 100), cv::Point(220, 190), k, 3);
+  cv::line(img, cv::Point(264, 100), cv::Point(264, 190), k, 3);
+  cv::line(img, cv::Point(220, 150), cv::Point(264, 150), k, 3);  // the box: x 220-264, y 150-190
+  cv::line(img, cv::Point(220, 150), cv::Point(264, 190), k, 2, cv::LINE_AA);
+  cv::line(img, cv::Point(264, 150), cv::Point(220, 190), k, 2, cv::LINE_AA);
+  cv::line(img, cv::Point(150, 190), cv::Point(168, 190), cv::Scalar(245, 245, 245), 5);  // doors
+  cv::line(img, cv::Point(320, 190), cv::Point(338, 190), cv::Scalar(245, 245, 245), 5);
+  cv::line(img, cv::Point(232, 190), cv::Point(252, 190), cv::Scalar(245, 245, 245), 5);
+  cv::putText(img, "R1", cv::Point(150, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
+  cv::putText(img, "R2", cv::Point(330, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
+  const plans::FloorPlanPx fp = ExtractAt(Photographed(img, 1.2, 1.5, 31), 20.0);
+  int elevators = 0, small = 0;
+  for (const auto& sp : fp.spaces) {
+    if (sp.kind == SpaceKind::kElevator) {
+      ++elevators;
+      // (Its inside is 2.05 x 1.85 m = 3.8 m2; the blurred walls take a little of it.)
+      EXPECT_GE(sp.area_px / 400.0, 0.75 * 3.8) << "the whole box";
+      EXPECT_LE(sp.area_px / 400.0, 3.8);
+    }
+    small += sp.area_px < 2.0 * 400.0;
+  }
+  EXPECT_EQ(elevators, 1);
+  EXPECT_EQ(small, 0) << "no triangle of the X is a space";
+}
+
 TEST(PlanStages, AThinStubInARoomStaysInItsOutline) {
   // A partition 2 px thick (a scan, no blur) that stops halfway across a room has the room on
   // both sides. Grown back to the walls' faces from both sides, the room would swallow it, and

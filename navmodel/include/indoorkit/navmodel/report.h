@@ -92,6 +92,7 @@ enum class Code : int {
   kPlanScaleFused = 1421,
   kPlanSplitAtNecks = 1422,
   kPlanDoorsInferred = 1423,
+  kPlanElevators = 1424,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
