@@ -2125,6 +2125,89 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     if (relabel) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
   }
   const double min_area_px = opt.min_space_area_m2 * s * s;
+  // Corridors parted by a bridge: where a corridor's mouth opens in the wall of another, the
+  // bridging takes the mouth for a gap in that wall (its corners hidden by the signs and the
+  // route symbol hung at the junction). A bridge wider than a door (1.3 m) with a corridor
+  // on either side, two different regions, no longer than the narrower is wide (a mouth,
+  // not a wall along two strips side by side), one of them running away from it, is
+  // opened again: it is one corridor.
+  {
+    cv::Mat1f fdt;
+    cv::distanceTransform(free_mask, fdt, cv::DIST_L2, 3);
+    std::vector<float> reach(size_t(n), 0.f);
+    for (int y = 0; y < sl.rows; ++y)
+      for (int x = 0; x < sl.cols; ++x)
+        if (const int l = sl(y, x); l > 0) reach[size_t(l)] = std::max(reach[size_t(l)], fdt(y, x));
+    std::vector<char> corridor(size_t(n), 0);
+    for (int l = 1; l < n; ++l) {
+      const double w = 2.0 * reach[size_t(l)];
+      corridor[size_t(l)] = ss(l, cv::CC_STAT_AREA) >= min_area_px && w > 0 &&
+                            ss(l, cv::CC_STAT_AREA) / (w * w) > opt.corridor_elongation;
+    }
+    const int look = std::max(3, int(std::lround(0.25 * s)));
+    auto label_from = [&](cv::Point p, cv::Point d) {
+      for (int k = 1; k <= look; ++k) {
+        const cv::Point q = p + d * k;
+        if (q.x < 0 || q.y < 0 || q.x >= sl.cols || q.y >= sl.rows) return 0;
+        if (const int l = sl(q); l > 0) return l;
+        if (!fp.bridges(q) && !fp.cuts(q)) return 0;  // a wall first
+      }
+      return 0;
+    };
+    cv::Mat1b joins = cv::Mat1b::zeros(free_mask.size());
+    cv::Mat1f narrower = cv::Mat1f::zeros(free_mask.size());  // the narrower corridor's width
+    const cv::Rect box = cv::boundingRect(fp.bridges);
+    for (int y = box.y; y < box.y + box.height; ++y)
+      for (int x = box.x; x < box.x + box.width; ++x) {
+        if (!fp.bridges(y, x) || walls(y, x) || !fp.inside(y, x)) continue;
+        for (const cv::Point d : {cv::Point(0, 1), cv::Point(1, 0)}) {
+          const int a = label_from({x, y}, d), b = label_from({x, y}, -d);
+          if (a > 0 && b > 0 && a != b && corridor[size_t(a)] && corridor[size_t(b)]) {
+            joins(y, x) = 255;
+            narrower(y, x) = std::max(narrower(y, x), 2.f * std::min(reach[size_t(a)], reach[size_t(b)]));
+          }
+        }
+      }
+    cv::Mat1i jl, js;
+    cv::Mat jc;
+    const int jn = cv::connectedComponentsWithStats(joins, jl, js, jc, 8, CV_32S);
+    int opened = 0;
+    for (int j = 1; j < jn; ++j) {
+      const int len = std::max(js(j, cv::CC_STAT_WIDTH), js(j, cv::CC_STAT_HEIGHT));
+      if (len < 1.3 * s) continue;
+      const cv::Rect r(js(j, cv::CC_STAT_LEFT), js(j, cv::CC_STAT_TOP), js(j, cv::CC_STAT_WIDTH), js(j, cv::CC_STAT_HEIGHT));
+      const cv::Mat1b piece = jl(r) == j;
+      double wide = 0;
+      cv::minMaxLoc(narrower(r), nullptr, &wide, nullptr, nullptr, piece);
+      if (len > 1.5 * wide + 0.3 * s) continue;
+      // (A corridor runs away from its mouth, 3 m at least, as wide as the mouth; a long room
+      // beside a corridor, its doors bridged with the signs beside them, is wider, or as deep
+      // as it is wide.)
+      const cv::Point normal = r.width >= r.height ? cv::Point(0, 1) : cv::Point(1, 0);
+      const cv::Point mid(int(std::lround(jc.at<double>(j, 0))), int(std::lround(jc.at<double>(j, 1))));
+      int deepest = 0;
+      for (const int dir : {1, -1}) {
+        cv::Point q = mid;
+        int k = 0;
+        while (k < 2 * look && q.x >= 0 && q.y >= 0 && q.x < sl.cols && q.y < sl.rows && !free_mask(q)) q += normal * dir, ++k;
+        if (q.x < 0 || q.y < 0 || q.x >= sl.cols || q.y >= sl.rows || sl(q) <= 0) continue;
+        // (The corridor that runs away is as wide as its mouth.)
+        if (2.0 * reach[size_t(sl(q))] > 1.3 * len + 0.3 * s) continue;
+        int depth = 0;
+        while (q.x >= 0 && q.y >= 0 && q.x < sl.cols && q.y < sl.rows && free_mask(q) && depth <= 3 * s) q += normal * dir, ++depth;
+        deepest = std::max(deepest, depth);
+      }
+      if (deepest < 3 * s) continue;
+      free_mask(r).setTo(255, piece);
+      ++opened;
+    }
+    if (opened) {
+      n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+      if (report)
+        report->Add(Code::kPlanCorridorsJoined, Severity::kInfo, "spaces", "",
+                    std::to_string(opened) + " bridge(s) wider than a door between two corridors opened: one corridor");
+    }
+  }
   // Local wall thickness, to tell courtyards (all exterior walls around) from rooms.
   cv::Mat1f thick;
   cv::dilate(dt, thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(int(ext_px) | 1, int(ext_px) | 1)));

@@ -1403,6 +1403,23 @@ TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
   EXPECT_GT(e.spaces.recall, 0.6);
   EXPECT_GT(e.spaces.precision, 0.7);
   EXPECT_LT(e.boundary_rms_m, 0.5);
+  // Its corridors, three wings' on a long one, are one space: the wings' mouths the bridging
+  // closed (signs and the route's junction symbol over their corners) are opened again.
+  auto corridors_only = [](Building b) {
+    for (auto& st : b.storeys)
+      st.spaces.erase(std::remove_if(st.spaces.begin(), st.spaces.end(),
+                                     [](const Space& sp) { return sp.kind != SpaceKind::kCorridor; }),
+                      st.spaces.end());
+    return b;
+  };
+  EvalOptions eo;
+  eo.predicted_storeys_only = true;
+  const EvalResult c = Evaluate(corridors_only(w.building), corridors_only(r.building), eo);
+  EXPECT_EQ(c.spaces.true_count, 1);
+  EXPECT_GT(c.spaces.mean_iou, 0.7) << "the whole corridor in one space (its wings apart: 0.34)";
+  bool joined = false;
+  for (const auto& f : report.findings()) joined = joined || f.code == Code::kPlanCorridorsJoined;
+  EXPECT_TRUE(joined);
   // Deterministic: the same photo gives the same model.
   const PlanResult again = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report);
   EXPECT_EQ(BuildingToJson(again.building), BuildingToJson(r.building));

@@ -93,6 +93,7 @@ enum class Code : int {
   kPlanSplitAtNecks = 1422,
   kPlanDoorsInferred = 1423,
   kPlanElevators = 1424,
+  kPlanCorridorsJoined = 1425,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
