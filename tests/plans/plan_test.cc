@@ -1245,6 +1245,19 @@ EvalResult ScoreAgainstItsStorey(const samples::World& w, const PlanResult& r) {
   return Evaluate(w.building, r.building, eo);
 }
 
+// The same for the spaces of one kind alone, in the truth and in the model.
+EvalResult ScoreSpacesOfKind(const samples::World& w, const PlanResult& r, SpaceKind kind) {
+  auto only = [kind](Building b) {
+    for (auto& st : b.storeys)
+      st.spaces.erase(std::remove_if(st.spaces.begin(), st.spaces.end(), [kind](const Space& sp) { return sp.kind != kind; }),
+                      st.spaces.end());
+    return b;
+  };
+  EvalOptions eo;
+  eo.predicted_storeys_only = true;
+  return Evaluate(only(w.building), only(r.building), eo);
+}
+
 // A generated world and the plan pipeline run on its photo and OSM file, for its plan storey.
 struct GeneratedRun {
   samples::World world;
@@ -1353,16 +1366,7 @@ TEST(PlanPipeline, AStaircaseOpenToTheCorridorIsClosedInItsRoom) {
     samples::WorldOptions wo;
     wo.seed = seed;
     const GeneratedRun g = RunOnGeneratedWorld(wo, nullptr);
-    auto stairs_only = [](Building b) {
-      for (auto& st : b.storeys)
-        st.spaces.erase(std::remove_if(st.spaces.begin(), st.spaces.end(),
-                                       [](const Space& sp) { return sp.kind != SpaceKind::kStairs; }),
-                        st.spaces.end());
-      return b;
-    };
-    EvalOptions eo;
-    eo.predicted_storeys_only = true;
-    const EvalResult r = Evaluate(stairs_only(g.world.building), stairs_only(g.result.building), eo);
+    const EvalResult r = ScoreSpacesOfKind(g.world, g.result, SpaceKind::kStairs);
     EXPECT_EQ(r.spaces.true_count, 1) << "seed " << seed;
     EXPECT_EQ(r.spaces.matched, r.spaces.true_count) << "seed " << seed << ": the staircase at IoU >= 0.5";
     EXPECT_GE(r.spaces.mean_iou, 0.7) << "seed " << seed;
@@ -1405,16 +1409,7 @@ TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
   EXPECT_LT(e.boundary_rms_m, 0.5);
   // Its corridors, three wings' on a long one, are one space: the wings' mouths the bridging
   // closed (signs and the route's junction symbol over their corners) are opened again.
-  auto corridors_only = [](Building b) {
-    for (auto& st : b.storeys)
-      st.spaces.erase(std::remove_if(st.spaces.begin(), st.spaces.end(),
-                                     [](const Space& sp) { return sp.kind != SpaceKind::kCorridor; }),
-                      st.spaces.end());
-    return b;
-  };
-  EvalOptions eo;
-  eo.predicted_storeys_only = true;
-  const EvalResult c = Evaluate(corridors_only(w.building), corridors_only(r.building), eo);
+  const EvalResult c = ScoreSpacesOfKind(w, r, SpaceKind::kCorridor);
   EXPECT_EQ(c.spaces.true_count, 1);
   EXPECT_GT(c.spaces.mean_iou, 0.7) << "the whole corridor in one space (its wings apart: 0.34)";
   bool joined = false;
