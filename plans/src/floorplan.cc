@@ -2199,6 +2199,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       }
       if (deepest < 3 * s) continue;
       free_mask(r).setTo(255, piece);
+      fp.bridges(r).setTo(0, piece);  // (no wall the stages added: the overlay draws none)
       ++opened;
     }
     if (opened) {
