@@ -1337,7 +1337,8 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
 // the other side, and the line across is free again past it: no cut; a label joined to a
 // wall is as thick as it is high; a route's dashes down a corridor's middle are no wall of
 // the network, and cutting between them parts nothing. Staircases (their flights' strips
-// joined on purpose) are left whole.
+// joined on purpose) are left whole; one run into a larger space is cut, not across its
+// flights.
 void SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat1i& ss, int n,
                   const std::vector<FloorPlanPx::StairPx>& stairs, double s, double neck_m, int* count,
                   cv::Mat1b* along_rows, cv::Mat1b* along_cols) {
@@ -1520,6 +1521,15 @@ void SplitAtNecks(const cv::Mat1b& free_mask, const cv::Mat1i& sl, const cv::Mat
     *count += cut_here > 0;
   }
 }
+
+namespace {
+
+// A space of this area and width (both in pixels) is a corridor by its shape.
+bool CorridorShaped(double area_px, double width_px, const ExtractOptions& opt) {
+  return width_px > 0 && area_px / (width_px * width_px) > opt.corridor_elongation;
+}
+
+}  // namespace
 
 std::vector<cv::Point2d> PixelSetBoundary(const std::vector<cv::Point>& ring, bool hole, double d) {
   std::vector<cv::Point2d> v;
@@ -1991,6 +2001,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::Mat1i sl, ss;
   cv::Mat sc;
   int n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+  // A staircase run into a larger space: more of the region at its flights outside their
+  // reach than in it.
+  auto run_into_larger = [&](const FloorPlanPx::StairPx& st) {
+    const int l = sl(st.Centre());
+    return l > 0 && ss(l, cv::CC_STAT_AREA) > 2 * cv::countNonZero(sl(st.reach) == l);
+  };
   // A staircase is one space: the stair's own lines that stay (a walking line, the
   // stringers, a landing's outline) part its flights and landings into strips. The regions
   // that overlap the flights and lie within their reach are joined across gaps up to 0.25 m.
@@ -2021,13 +2037,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     }
     if (joined) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
     // A staircase run into a larger space (its door to the corridor not closed: beside a
-    // corner a sign hides, or fused with the treads in the ink; more of the region outside
-    // the flights' reach than in it) takes its treads back: the corridor is not to take the
+    // corner a sign hides, or fused with the treads in the ink) is marked: closed in its room
+    // below, or else it takes its treads back, for the corridor is not to take the
     // staircase's shape. (A stair room drawn as a long strip is taken so too.)
-    for (auto& st : fp.stairs) {
-      const int l = sl(st.Centre());
-      st.leaked = l > 0 && ss(l, cv::CC_STAT_AREA) > 2 * cv::countNonZero(sl(st.reach) == l);
-    }
+    for (auto& st : fp.stairs) st.leaked = run_into_larger(st);
   }
   // (A leaked staircase is first cut off at its door's neck, like two rooms joined through a
   // door gap; only one still leaked afterwards takes its treads back.)
@@ -2104,21 +2117,19 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     bool relabel = false;
     for (size_t i = 0; i < fp.stairs.size(); ++i) {
       auto& st = fp.stairs[i];
-      const int l = sl(st.Centre());
-      const cv::Rect r = st.reach;
-      const bool leaked_now = l > 0 && ss(l, cv::CC_STAT_AREA) > 2 * cv::countNonZero(sl(r) == l);
+      const bool leaked_now = run_into_larger(st);
       if (!closed_by[i].empty()) {
+        relabel = true;
         if (leaked_now) {  // the room did not close: no doors there
           free_mask |= closed_by[i];
           fp.cuts &= ~closed_by[i];
-          relabel = true;
         } else {  // it closed: one space, its walking line and landings' lines inside it
           free_mask(room_of[i]) = fp.inside(room_of[i]) & ~fp.cuts(room_of[i]);
-          relabel = true;
         }
       }
       st.leaked = st.leaked && leaked_now;
       if (!st.leaked) continue;
+      const cv::Rect r = st.reach;
       free_mask(r) = fp.inside(r) & ~(walls(r) | fp.bridges(r)) & ~fp.cuts(r);
       relabel = true;
     }
@@ -2132,23 +2143,23 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // not a wall along two strips side by side), one of them running away from it, is
   // opened again: it is one corridor.
   {
+    const cv::Rect image(0, 0, sl.cols, sl.rows);
+    // (The free space's box, a pixel of walls round it: the distances as over the whole sheet.)
+    const cv::Rect fbox = Padded(cv::boundingRect(free_mask), 1, sl.size());
     cv::Mat1f fdt;
-    cv::distanceTransform(free_mask, fdt, cv::DIST_L2, 3);
-    std::vector<float> reach(size_t(n), 0.f);
-    for (int y = 0; y < sl.rows; ++y)
-      for (int x = 0; x < sl.cols; ++x)
-        if (const int l = sl(y, x); l > 0) reach[size_t(l)] = std::max(reach[size_t(l)], fdt(y, x));
+    cv::distanceTransform(free_mask(fbox), fdt, cv::DIST_L2, 3);
+    std::vector<float> reach(size_t(n), 0.f);  // each region's farthest from its edge
+    for (int y = 0; y < fbox.height; ++y)
+      for (int x = 0; x < fbox.width; ++x)
+        if (const int l = sl(fbox.y + y, fbox.x + x); l > 0) reach[size_t(l)] = std::max(reach[size_t(l)], fdt(y, x));
     std::vector<char> corridor(size_t(n), 0);
-    for (int l = 1; l < n; ++l) {
-      const double w = 2.0 * reach[size_t(l)];
-      corridor[size_t(l)] = ss(l, cv::CC_STAT_AREA) >= min_area_px && w > 0 &&
-                            ss(l, cv::CC_STAT_AREA) / (w * w) > opt.corridor_elongation;
-    }
+    for (int l = 1; l < n; ++l)
+      corridor[size_t(l)] = ss(l, cv::CC_STAT_AREA) >= min_area_px && CorridorShaped(ss(l, cv::CC_STAT_AREA), 2.0 * reach[size_t(l)], opt);
     const int look = std::max(3, int(std::lround(0.25 * s)));
     auto label_from = [&](cv::Point p, cv::Point d) {
       for (int k = 1; k <= look; ++k) {
         const cv::Point q = p + d * k;
-        if (q.x < 0 || q.y < 0 || q.x >= sl.cols || q.y >= sl.rows) return 0;
+        if (!image.contains(q)) return 0;
         if (const int l = sl(q); l > 0) return l;
         if (!fp.bridges(q) && !fp.cuts(q)) return 0;  // a wall first
       }
@@ -2189,12 +2200,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       for (const int dir : {1, -1}) {
         cv::Point q = mid;
         int k = 0;
-        while (k < 2 * look && q.x >= 0 && q.y >= 0 && q.x < sl.cols && q.y < sl.rows && !free_mask(q)) q += normal * dir, ++k;
-        if (q.x < 0 || q.y < 0 || q.x >= sl.cols || q.y >= sl.rows || sl(q) <= 0) continue;
+        while (k < 2 * look && image.contains(q) && !free_mask(q)) q += normal * dir, ++k;
+        if (!image.contains(q) || sl(q) <= 0) continue;
         // (The corridor that runs away is as wide as its mouth.)
         if (2.0 * reach[size_t(sl(q))] > 1.3 * len + 0.3 * s) continue;
         int depth = 0;
-        while (q.x >= 0 && q.y >= 0 && q.x < sl.cols && q.y < sl.rows && free_mask(q) && depth <= 3 * s) q += normal * dir, ++depth;
+        while (image.contains(q) && free_mask(q) && depth <= 3 * s) q += normal * dir, ++depth;
         deepest = std::max(deepest, depth);
       }
       if (deepest < 3 * s) continue;
@@ -2295,7 +2306,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       else sp.rings.push_back(a);
     }
     if (sp.rings.empty()) continue;
-    sp.kind = sp.area_px / (sp.width_px * sp.width_px) > opt.corridor_elongation ? SpaceKind::kCorridor : SpaceKind::kRoom;
+    sp.kind = CorridorShaped(sp.area_px, sp.width_px, opt) ? SpaceKind::kCorridor : SpaceKind::kRoom;
     // (The cross's ends are lost to the walls it meets: its box is half the space's area. A
     // cross in a larger space is something drawn in a room.)
     for (const cv::Rect& x : crossed)
