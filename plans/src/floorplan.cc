@@ -708,47 +708,121 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
   };
   // A run is longer than the thickest wall: a thick wall across the axis is no run along it.
   const int run = std::max({5, int(std::lround(0.5 * s)), int(std::lround(1.5 * exterior_px))});
-  for (int pass = 0; pass < 2; ++pass) {
-    const cv::Mat1b w = paint();
-    cv::Mat1b runs[2];  // horizontal, vertical wall runs of the network so far
+  cv::Mat1b runs[2];  // horizontal, vertical wall runs of the network so far
+  auto find_runs = [&](const cv::Mat1b& w) {
     cv::morphologyEx(w, runs[0], cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(run, 1)));
     cv::morphologyEx(w, runs[1], cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, run)));
+  };
+  // A straight piece (its box and centroid) whose line meets a run of the network within a
+  // door's width of one of its ends; with `beyond`, a run that goes on for that many pixels
+  // along the line (on a plan drawn small a wall across is as thick as a run is long: a line
+  // that meets its face continues no wall).
+  auto continues_a_wall = [&](int bx, int by, int bw, int bh, int cx, int cy, int beyond = 1) {
+    const int len = std::max(bw, bh), th = std::min(bw, bh);
+    if (len < 0.3 * s || th > 0.45 * s || len < 3 * th) return false;
+    const bool horiz = bw >= bh;
+    const cv::Mat1b& r = runs[horiz ? 0 : 1];
+    for (int dir = -1; dir <= 1; dir += 2) {
+      // From the piece's end outwards along its line.
+      for (int k = 1; k <= max_gap_px; ++k) {
+        const int x = horiz ? (dir < 0 ? bx - k : bx + bw - 1 + k) : cx;
+        const int y = horiz ? cy : (dir < 0 ? by - k : by + bh - 1 + k);
+        if (x < 0 || y < 0 || x >= raw.cols || y >= raw.rows) break;
+        bool hit = false;
+        for (int o = -1; o <= 1 && !hit; ++o) {
+          const int xx = horiz ? x : x + o, yy = horiz ? y + o : y;
+          if (xx < 0 || yy < 0 || xx >= raw.cols || yy >= raw.rows || !r(yy, xx)) continue;
+          hit = true;
+          int t = 1;
+          for (; t < beyond; ++t) {
+            const int px = horiz ? xx + dir * t : xx, py = horiz ? yy : yy + dir * t;
+            if (px < 0 || py < 0 || px >= raw.cols || py >= raw.rows || !r(py, px)) break;
+          }
+          if (t >= beyond) return true;
+        }
+        if (hit) break;
+      }
+    }
+    return false;
+  };
+  const int beyond = 2 * run;  // for the pieces looked at in parts (below)
+  // A corner or a T (a piece of the outer wall between windows, round the building's corner:
+  // seed 34 lost a corner room with it) is no straight piece; each of its arms is.
+  auto an_arm_continues = [&](int i) {
+    const cv::Rect b(ws(i, cv::CC_STAT_LEFT), ws(i, cv::CC_STAT_TOP), ws(i, cv::CC_STAT_WIDTH), ws(i, cv::CC_STAT_HEIGHT));
+    if (std::min(b.width, b.height) < 0.3 * s || std::max(b.width, b.height) < 1.0 * s ||
+        ws(i, cv::CC_STAT_AREA) > 0.45 * s * (b.width + b.height))
+      return false;
+    const cv::Mat1b piece = (wl(b) == i) & raw(b);
+    cv::Mat1b arms[2];
+    for (int horiz = 0; horiz < 2; ++horiz)
+      cv::morphologyEx(piece, arms[horiz], cv::MORPH_OPEN,
+                       cv::getStructuringElement(cv::MORPH_RECT, horiz ? cv::Size(run, 1) : cv::Size(1, run)),
+                       cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));  // (the box's edge is no ink)
+    // Its arms no thicker than a wall: the bars a label's glyphs leave are.
+    cv::Mat1i al[2], as[2];
+    cv::Mat ac[2];
+    int an[2];
+    for (int horiz = 0; horiz < 2; ++horiz) {
+      an[horiz] = cv::connectedComponentsWithStats(arms[horiz], al[horiz], as[horiz], ac[horiz], 8, CV_32S);
+      for (int a = 1; a < an[horiz]; ++a)
+        if (std::min(as[horiz](a, cv::CC_STAT_WIDTH), as[horiz](a, cv::CC_STAT_HEIGHT)) >
+            std::max(0.45 * s, 1.2 * exterior_px))
+          return false;
+    }
+    for (int horiz = 0; horiz < 2; ++horiz) {
+      const cv::Mat1i& st = as[horiz];
+      for (int a = 1; a < an[horiz]; ++a) {
+        const int aw = st(a, cv::CC_STAT_WIDTH), ah = st(a, cv::CC_STAT_HEIGHT);
+        if ((aw >= ah) != bool(horiz)) continue;
+        if (continues_a_wall(b.x + st(a, cv::CC_STAT_LEFT), b.y + st(a, cv::CC_STAT_TOP), aw, ah,
+                             b.x + int(ac[horiz].at<double>(a, 0) + 0.5),
+                             b.y + int(ac[horiz].at<double>(a, 1) + 0.5), beyond))
+          return true;
+      }
+    }
+    return false;
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    find_runs(paint());
     bool grew = false;
     for (int i = 1; i < wn; ++i) {
       if (keep[size_t(i)]) continue;
-      const int bx = ws(i, cv::CC_STAT_LEFT), by = ws(i, cv::CC_STAT_TOP);
-      const int bw = ws(i, cv::CC_STAT_WIDTH), bh = ws(i, cv::CC_STAT_HEIGHT);
-      const int len = std::max(bw, bh), th = std::min(bw, bh);
-      if (len < 0.3 * s || th > 0.45 * s || len < 3 * th) continue;
-      const bool horiz = bw >= bh;
-      const cv::Mat1b& r = runs[horiz ? 0 : 1];
-      const int cx = int(wc.at<double>(i, 0) + 0.5), cy = int(wc.at<double>(i, 1) + 0.5);
-      int found = 0;
-      for (int dir = -1; dir <= 1; dir += 2) {
-        // From the piece's end outwards along its line.
-        for (int k = 1; k <= max_gap_px; ++k) {
-          const int x = horiz ? (dir < 0 ? bx - k : bx + bw - 1 + k) : cx;
-          const int y = horiz ? cy : (dir < 0 ? by - k : by + bh - 1 + k);
-          if (x < 0 || y < 0 || x >= raw.cols || y >= raw.rows) break;
-          bool hit = false;
-          for (int o = -1; o <= 1 && !hit; ++o) {
-            const int xx = horiz ? x : x + o, yy = horiz ? y + o : y;
-            hit = xx >= 0 && yy >= 0 && xx < raw.cols && yy < raw.rows && r(yy, xx);
-          }
-          if (hit) {
-            ++found;
-            break;
-          }
-        }
-      }
-      if (found >= 1) {
+      if (continues_a_wall(ws(i, cv::CC_STAT_LEFT), ws(i, cv::CC_STAT_TOP), ws(i, cv::CC_STAT_WIDTH),
+                           ws(i, cv::CC_STAT_HEIGHT), int(wc.at<double>(i, 0) + 0.5), int(wc.at<double>(i, 1) + 0.5)) ||
+          an_arm_continues(i)) {
         keep[size_t(i)] = 1;
         grew = true;
       }
     }
     if (!grew) break;
   }
-  return paint();
+  cv::Mat1b walls = paint();
+  // A piece joined to a sign's rim (the ink round a sign beside the wall it hangs on) is no
+  // straight piece as a whole: the wall that runs on from under a sign to a door was lost
+  // (seed 10: a room and the corridor one space). Such pieces are looked at without the
+  // sign's surroundings.
+  {
+    cv::Mat1b rest = raw & ~walls;
+    cv::dilate(linked, linked, cv::Mat(), cv::Point(-1, -1), 1);
+    rest &= ~linked;
+    find_runs(walls);
+    cv::Mat1i rl, rs;
+    cv::Mat rc;
+    const int rn = cv::connectedComponentsWithStats(rest(box), rl, rs, rc, 8, CV_32S);
+    for (int i = 1; i < rn; ++i) {
+      const int bx = rs(i, cv::CC_STAT_LEFT), by = rs(i, cv::CC_STAT_TOP);
+      const int bw = rs(i, cv::CC_STAT_WIDTH), bh = rs(i, cv::CC_STAT_HEIGHT);
+      // (A piece no sign touches is a component judged above, and less strictly.)
+      if (!continues_a_wall(box.x + bx, box.y + by, bw, bh, box.x + int(rc.at<double>(i, 0) + 0.5),
+                            box.y + int(rc.at<double>(i, 1) + 0.5), beyond))
+        continue;
+      for (int y = by; y < by + bh; ++y)
+        for (int x = bx; x < bx + bw; ++x)
+          if (rl(y, x) == i) walls(box.y + y, box.x + x) = 255;
+    }
+  }
+  return walls;
 }
 
 }  // namespace

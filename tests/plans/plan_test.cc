@@ -656,6 +656,59 @@ TEST(PlanStages, ASignHidingACornerClosesTheDoorBesideIt) {
   EXPECT_GT(b.y, 340) << "and at its top wall";
 }
 
+TEST(PlanStages, AWallRunningOnFromUnderASignToADoorIsKept) {
+  // A plan drawn small (20 px/m), its signs printed at their paper size (1.6 m here). The
+  // corridor wall ends 0.5 m short of a sign printed with a dark rim; beyond the sign the wall
+  // runs on 1 m to the room's 1 m door (the two wider than any door). Joined to the sign's
+  // rim the piece is no straight line, nor a corner of thin arms; without the rim it is, and
+  // it is kept: the gap before the sign is bridged and so is the door, and the room is not
+  // merged into the corridor (seed 10).
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0);
+  cv::line(img, cv::Point(100, 350), cv::Point(490, 350), k, 5);   // the wall, up to 0.5 m before the sign
+  cv::rectangle(img, cv::Rect(500, 334, 32, 32), kSignRed, cv::FILLED);  // the sign
+  cv::rectangle(img, cv::Rect(500, 334, 32, 32), k, 2);                   // its dark rim
+  cv::line(img, cv::Point(532, 350), cv::Point(552, 350), k, 5);   // the piece beyond it
+  cv::line(img, cv::Point(572, 350), cv::Point(1100, 350), k, 5);  // the wall after the door
+  cv::line(img, cv::Point(800, 100), cv::Point(800, 350), k, 5);   // two rooms above the corridor
+  const plans::FloorPlanPx fp = ExtractAt(img, 20.0);
+  EXPECT_EQ(fp.spaces.size(), 3u) << "two rooms and the corridor";
+  for (const auto& sp : fp.spaces) {
+    const cv::Rect b = cv::boundingRect(sp.rings[0]);
+    EXPECT_TRUE(b.br().y < 360 || b.y > 340) << "no space on both sides of the corridor wall";
+  }
+}
+
+TEST(PlanStages, ACornerOfTheOuterWallBetweenWindowsIsAWall) {
+  // 40 px/m. The outer wall's top left corner is a piece of its own between two windows
+  // (0.7 m, drawn pale grey, no ink): 1.5 m along the top, 3.5 m down the side, no straight
+  // line and shorter than a wall kept for its length alone. Its arms are straight and continue
+  // the outer wall across the windows: it is a wall, the building's outline keeps its corner
+  // and the corner room is a space of its drawn size (seed 34). (A sheet wide enough that the
+  // plan region's closing holds the piece.)
+  cv::Mat3b img(900, 2400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0), pale(200, 200, 200);
+  auto wall = [&](cv::Point a, cv::Point b, const cv::Scalar& c) { cv::line(img, a, b, c, 14); };
+  wall({100, 100}, {160, 100}, k);    // the corner piece: along the top...
+  wall({100, 100}, {100, 240}, k);    // ...and down the side
+  wall({160, 100}, {188, 100}, pale); // the windows
+  wall({100, 240}, {100, 268}, pale);
+  wall({188, 100}, {1100, 100}, k);
+  wall({100, 268}, {100, 600}, k);
+  wall({1100, 100}, {1100, 600}, k);
+  wall({100, 600}, {1100, 600}, k);
+  cv::line(img, cv::Point(400, 100), cv::Point(400, 350), k, 5);   // the corner room's side
+  cv::line(img, cv::Point(100, 350), cv::Point(300, 350), k, 5);   // its front, a 1 m door,
+  cv::line(img, cv::Point(340, 350), cv::Point(1100, 350), k, 5);  // and the corridor wall on
+  cv::line(img, cv::Point(800, 100), cv::Point(800, 350), k, 5);
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  double area = 0;
+  for (const auto& sp : fp.spaces)
+    if (cv::pointPolygonTest(sp.rings[0], cv::Point2f(250, 225), false) > 0) area = sp.area_px;
+  EXPECT_GT(area, 0.9 * 293 * 243) << "the corner room, 7.3 x 6.1 m inside its walls";
+  EXPECT_LT(area, 1.1 * 293 * 243);
+}
+
 TEST(PlanStages, ADoorMostlyHiddenByASignBesideItIsADoor) {
   // 40 px/m. A corridor over two rooms; the left room's door, 0.9 m wide, has a 1 m sign hung
   // over its far end and the wall beyond: a quarter metre of the gap shows. The wall runs on
