@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -125,6 +126,20 @@ bool ValidForScoring(const Polygon& p) {
   for (const auto& v : p.outer)
     if (!std::isfinite(v.x()) || !std::isfinite(v.y())) return false;
   return !RingSelfIntersects(p.outer);
+}
+
+// The value below which half the weight lies (the lower one where it splits evenly).
+double WeightedMedian(const std::vector<double>& v, const std::vector<double>& w) {
+  std::vector<size_t> order(v.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+  const double total = std::accumulate(w.begin(), w.end(), 0.0);
+  double acc = 0;
+  for (size_t i : order) {
+    acc += w[i];
+    if (acc >= 0.5 * total) return v[i];
+  }
+  return v.empty() ? kNaN : v[order.back()];
 }
 
 bool IsDoor(const Opening& o) { return o.kind == OpeningKind::kDoor || o.kind == OpeningKind::kExit; }
@@ -346,7 +361,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
           (Centroid(truth.footprint) - Centroid(poly_to_truth(pred_in.footprint))).norm();
     // Rotation: weighted 2D Kabsch on matched space centroids when they spread enough,
     // otherwise the footprints' dominant wall axes (modulo 90 degrees). Centroid error: the
-    // area-weighted mean offset of those matched spaces, else the footprints' centroids.
+    // median offset of those matched spaces, else the footprints' centroids.
     // Only spaces matched well (IoU >= 0.8) where there are three or more: a corridor
     // matched to a part of itself at IoU 0.5 has its centroid metres off with the georeference
     // exact, and as the largest space it carried the mean (seeds 14, 17 and 19 read 3-3.7 m).
@@ -374,9 +389,18 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
       }
       if (centroid_pairs.size() >= 3 && spread > 2.0) {
         res.rotation_error_deg = std::abs(std::atan2(sxy, sxx)) * 180.0 / M_PI;
-        // Where the plan's own content lies: the mean offset of the matched spaces. A
-        // predicted footprint copied from OSM would only measure OSM's digitising.
-        res.centroid_error_m = (ct - cp).norm();
+        // Where the plan's own content lies: the offset of the matched spaces (of those that
+        // count), its median along each axis, one vote a space. A predicted footprint copied
+        // from OSM would only measure OSM's digitising. (The area-weighted mean let one long
+        // corridor matched at IoU 0.81, its centroid 4.9 m off where an end was cut off, read
+        // 1.03 m for a world whose rooms all sit within 0.2 m: seed 15.)
+        std::vector<double> dx, dy, votes;
+        for (size_t i = 0; i < centroid_pairs.size(); ++i) {
+          dx.push_back(centroid_pairs[i].second.x() - centroid_pairs[i].first.x());
+          dy.push_back(centroid_pairs[i].second.y() - centroid_pairs[i].first.y());
+          votes.push_back(pair_weights[i] > 0 ? 1.0 : 0.0);
+        }
+        res.centroid_error_m = Vec2(WeightedMedian(dx, votes), WeightedMedian(dy, votes)).norm();
       }
     }
     if (std::isnan(res.rotation_error_deg) && !truth.footprint.outer.empty() &&

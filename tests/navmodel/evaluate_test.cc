@@ -73,6 +73,20 @@ TEST(Evaluate, CentroidErrorIsNotMovedByASpaceMatchedToAPartOfItself) {
   EXPECT_NEAR(r.rotation_error_deg, 0.0, 1e-6);
 }
 
+TEST(Evaluate, CentroidErrorIsNotMovedByALargeSpaceCutShortAtOneEnd) {
+  // The georeference is exact; the corridors (the largest spaces) came out 1.5 m short at one
+  // end, still matched well (IoU 0.85), their centroids 0.75 m off. The rooms sit exactly:
+  // the centroid error is the spaces' median offset, 0, not their area-weighted mean (0.28).
+  const Building t = test::TwoRoomBuilding();
+  Building p = t;
+  for (auto& s : p.storeys)
+    for (auto& sp : s.spaces)
+      if (sp.kind == SpaceKind::kCorridor) sp.polygon.outer = test::Rect(0, 5.1, 8.5, 8);
+  const EvalResult r = Evaluate(t, p);
+  EXPECT_EQ(r.spaces.matched, 6);
+  EXPECT_NEAR(r.centroid_error_m, 0.0, 1e-6);
+}
+
 TEST(Evaluate, OneMetreShiftShowsAsOneMetre) {
   const Building t = test::TwoRoomBuilding();
   const EvalResult r = Evaluate(t, Shifted(t, {1.0, 0.0}));

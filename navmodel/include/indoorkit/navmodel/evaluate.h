@@ -52,7 +52,7 @@ struct EvalResult {
   SpaceMetrics spaces;
   double boundary_rms_m = 0;       ///< true boundary samples to nearest predicted boundary
   bool georeferenced = false;
-  double centroid_error_m = 0;     ///< mean offset of matched spaces (else footprint centroids); NaN if unavailable
+  double centroid_error_m = 0;     ///< median offset of matched spaces (else footprint centroids); NaN if unavailable
   double rotation_error_deg = 0;   ///< NaN if unavailable
   double storey_height_error_m = 0;  ///< max over matched storeys; NaN if none
   /// The same over matched storeys whose truth has stairs (where a plan can show the height:
