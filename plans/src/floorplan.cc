@@ -717,9 +717,9 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
   // door's width of one of its ends; with `beyond`, a run that goes on for that many pixels
   // along the line (on a plan drawn small a wall across is as thick as a run is long: a line
   // that meets its face continues no wall).
-  auto continues_a_wall = [&](int bx, int by, int bw, int bh, int cx, int cy, int beyond = 1) {
+  auto continues_a_wall = [&](int bx, int by, int bw, int bh, int cx, int cy, int beyond = 1, int ratio = 3) {
     const int len = std::max(bw, bh), th = std::min(bw, bh);
-    if (len < 0.3 * s || th > 0.45 * s || len < 3 * th) return false;
+    if (len < 0.3 * s || th > 0.45 * s || len < ratio * th) return false;
     const bool horiz = bw >= bh;
     const cv::Mat1b& r = runs[horiz ? 0 : 1];
     for (int dir = -1; dir <= 1; dir += 2) {
@@ -747,41 +747,41 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
   };
   const int beyond = 2 * run;  // for the pieces looked at in parts (below)
   // A corner or a T (a piece of the outer wall between windows, round the building's corner:
-  // seed 34 lost a corner room with it) is no straight piece; each of its arms is.
-  auto an_arm_continues = [&](int i) {
-    const cv::Rect b(ws(i, cv::CC_STAT_LEFT), ws(i, cv::CC_STAT_TOP), ws(i, cv::CC_STAT_WIDTH), ws(i, cv::CC_STAT_HEIGHT));
-    if (std::min(b.width, b.height) < 0.3 * s || std::max(b.width, b.height) < 1.0 * s ||
-        ws(i, cv::CC_STAT_AREA) > 0.45 * s * (b.width + b.height))
-      return false;
-    const cv::Mat1b piece = (wl(b) == i) & raw(b);
+  // seed 34 lost a corner room with it) is no straight piece; each of its arms is. Returns
+  // the arms of `piece` (its box at `at`, `area` pixels) that continue a wall, none when it
+  // is too short, too thick for its size, or an arm is thicker than a wall (the bars a
+  // label's glyphs leave).
+  auto continuing_arms = [&](const cv::Mat1b& piece, cv::Point at, int area) {
+    cv::Mat1b out = cv::Mat1b::zeros(piece.size());
+    const int bw = piece.cols, bh = piece.rows;
+    if (std::min(bw, bh) < 0.3 * s || std::max(bw, bh) < 1.0 * s || area > 0.45 * s * (bw + bh)) return out;
     cv::Mat1b arms[2];
-    for (int horiz = 0; horiz < 2; ++horiz)
-      cv::morphologyEx(piece, arms[horiz], cv::MORPH_OPEN,
-                       cv::getStructuringElement(cv::MORPH_RECT, horiz ? cv::Size(run, 1) : cv::Size(1, run)),
-                       cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));  // (the box's edge is no ink)
-    // Its arms no thicker than a wall: the bars a label's glyphs leave are.
     cv::Mat1i al[2], as[2];
     cv::Mat ac[2];
     int an[2];
     for (int horiz = 0; horiz < 2; ++horiz) {
+      cv::morphologyEx(piece, arms[horiz], cv::MORPH_OPEN,
+                       cv::getStructuringElement(cv::MORPH_RECT, horiz ? cv::Size(run, 1) : cv::Size(1, run)),
+                       cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));  // (the box's edge is no ink)
       an[horiz] = cv::connectedComponentsWithStats(arms[horiz], al[horiz], as[horiz], ac[horiz], 8, CV_32S);
       for (int a = 1; a < an[horiz]; ++a)
         if (std::min(as[horiz](a, cv::CC_STAT_WIDTH), as[horiz](a, cv::CC_STAT_HEIGHT)) >
             std::max(0.45 * s, 1.2 * exterior_px))
-          return false;
+          return out;
     }
     for (int horiz = 0; horiz < 2; ++horiz) {
       const cv::Mat1i& st = as[horiz];
       for (int a = 1; a < an[horiz]; ++a) {
         const int aw = st(a, cv::CC_STAT_WIDTH), ah = st(a, cv::CC_STAT_HEIGHT);
         if ((aw >= ah) != bool(horiz)) continue;
-        if (continues_a_wall(b.x + st(a, cv::CC_STAT_LEFT), b.y + st(a, cv::CC_STAT_TOP), aw, ah,
-                             b.x + int(ac[horiz].at<double>(a, 0) + 0.5),
-                             b.y + int(ac[horiz].at<double>(a, 1) + 0.5), beyond))
-          return true;
+        // (An arm is straight by its making: twice as long as thick will do.)
+        if (continues_a_wall(at.x + st(a, cv::CC_STAT_LEFT), at.y + st(a, cv::CC_STAT_TOP), aw, ah,
+                             at.x + int(ac[horiz].at<double>(a, 0) + 0.5),
+                             at.y + int(ac[horiz].at<double>(a, 1) + 0.5), beyond, 2))
+          out |= al[horiz] == a;
       }
     }
-    return false;
+    return out;
   };
   for (int pass = 0; pass < 2; ++pass) {
     find_runs(paint());
@@ -790,7 +790,11 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
       if (keep[size_t(i)]) continue;
       if (continues_a_wall(ws(i, cv::CC_STAT_LEFT), ws(i, cv::CC_STAT_TOP), ws(i, cv::CC_STAT_WIDTH),
                            ws(i, cv::CC_STAT_HEIGHT), int(wc.at<double>(i, 0) + 0.5), int(wc.at<double>(i, 1) + 0.5)) ||
-          an_arm_continues(i)) {
+          [&] {
+            const cv::Rect b(ws(i, cv::CC_STAT_LEFT), ws(i, cv::CC_STAT_TOP), ws(i, cv::CC_STAT_WIDTH),
+                             ws(i, cv::CC_STAT_HEIGHT));
+            return cv::countNonZero(continuing_arms((wl(b) == i) & raw(b), b.tl(), ws(i, cv::CC_STAT_AREA))) > 0;
+          }()) {
         keep[size_t(i)] = 1;
         grew = true;
       }
@@ -813,13 +817,15 @@ cv::Mat1b WallNetwork(const cv::Mat1b& raw, const cv::Mat1b& signs, const cv::Re
     for (int i = 1; i < rn; ++i) {
       const int bx = rs(i, cv::CC_STAT_LEFT), by = rs(i, cv::CC_STAT_TOP);
       const int bw = rs(i, cv::CC_STAT_WIDTH), bh = rs(i, cv::CC_STAT_HEIGHT);
-      // (A piece no sign touches is a component judged above, and less strictly.)
+      // (A piece no sign touches is a component judged above, and less strictly.) Whole when
+      // straight, else its arms that continue a wall (an arrow's shaft joined to the wall
+      // beside a door, seed 31, is no wall).
+      const cv::Rect pb(bx, by, bw, bh);
+      cv::Mat1b piece = rl(pb) == i;
       if (!continues_a_wall(box.x + bx, box.y + by, bw, bh, box.x + int(rc.at<double>(i, 0) + 0.5),
                             box.y + int(rc.at<double>(i, 1) + 0.5), beyond))
-        continue;
-      for (int y = by; y < by + bh; ++y)
-        for (int x = bx; x < bx + bw; ++x)
-          if (rl(y, x) == i) walls(box.y + y, box.x + x) = 255;
+        piece = continuing_arms(piece, pb.tl() + box.tl(), rs(i, cv::CC_STAT_AREA));
+      walls(pb + box.tl()) |= piece;
     }
   }
   return walls;

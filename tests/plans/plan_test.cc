@@ -656,13 +656,14 @@ TEST(PlanStages, ASignHidingACornerClosesTheDoorBesideIt) {
   EXPECT_GT(b.y, 340) << "and at its top wall";
 }
 
-TEST(PlanStages, AWallRunningOnFromUnderASignToADoorIsKept) {
-  // A plan drawn small (20 px/m), its signs printed at their paper size (1.6 m here). The
-  // corridor wall ends 0.5 m short of a sign printed with a dark rim; beyond the sign the wall
-  // runs on 1 m to the room's 1 m door (the two wider than any door). Joined to the sign's
-  // rim the piece is no straight line, nor a corner of thin arms; without the rim it is, and
-  // it is kept: the gap before the sign is bridged and so is the door, and the room is not
-  // merged into the corridor (seed 10).
+// A plan drawn small (20 px/m), its signs printed at their paper size (1.6 m here). The
+// corridor wall ends 0.5 m short of a sign printed with a dark rim; beyond the sign the wall
+// runs on 1 m to the room's 1 m door (the two wider than any door). Joined to the sign's rim
+// the piece is no straight line, nor a corner of thin arms; without the rim it is, and it is
+// kept: the gap before the sign is bridged and so is the door, and the room is not merged
+// into the corridor (seed 10). With `arrow`, an escape-route arrow printed dark runs from the
+// room to the piece and joins it (seed 31): the piece's arm along the wall is kept.
+void ExpectTheWallBeyondTheSignKept(bool arrow) {
   cv::Mat3b img = Building40();
   const cv::Scalar k(0, 0, 0);
   cv::line(img, cv::Point(100, 350), cv::Point(490, 350), k, 5);   // the wall, up to 0.5 m before the sign
@@ -671,6 +672,7 @@ TEST(PlanStages, AWallRunningOnFromUnderASignToADoorIsKept) {
   cv::line(img, cv::Point(532, 350), cv::Point(552, 350), k, 5);   // the piece beyond it
   cv::line(img, cv::Point(572, 350), cv::Point(1100, 350), k, 5);  // the wall after the door
   cv::line(img, cv::Point(800, 100), cv::Point(800, 350), k, 5);   // two rooms above the corridor
+  if (arrow) cv::line(img, cv::Point(520, 300), cv::Point(545, 348), k, 3);
   const plans::FloorPlanPx fp = ExtractAt(img, 20.0);
   EXPECT_EQ(fp.spaces.size(), 3u) << "two rooms and the corridor";
   for (const auto& sp : fp.spaces) {
@@ -678,6 +680,9 @@ TEST(PlanStages, AWallRunningOnFromUnderASignToADoorIsKept) {
     EXPECT_TRUE(b.br().y < 360 || b.y > 340) << "no space on both sides of the corridor wall";
   }
 }
+
+TEST(PlanStages, AWallRunningOnFromUnderASignToADoorIsKept) { ExpectTheWallBeyondTheSignKept(false); }
+TEST(PlanStages, AWallRunningOnFromUnderASignIsKeptWithTheArrowOnIt) { ExpectTheWallBeyondTheSignKept(true); }
 
 TEST(PlanStages, ACornerOfTheOuterWallBetweenWindowsIsAWall) {
   // 40 px/m. The outer wall's top left corner is a piece of its own between two windows
