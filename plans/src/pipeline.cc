@@ -263,7 +263,11 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
       Ring ring;
       for (const auto& p : plans::PixelSetBoundary(sp.rings[r], r > 0)) ring.push_back(sim.Apply(p));
       ring = RemoveDuplicateVertices(ring, 1e-6);
-      // A pixel contour can pinch (pass one pixel twice): keep its largest simple loop.
+      // A pixel contour can pinch (pass one pixel twice): keep its largest simple loop. The
+      // edge of the pixel set crosses itself, too, where a notch is narrower than a pixel
+      // (its sides, each moved half a pixel out, cross): the notch closes, the inverted sliver
+      // beyond the crossing is no part of the space, and that is no repair to report unless
+      // the contour itself pinched or more than a sliver was left out.
       if (RingSelfIntersects(ring)) {
         auto loops = SplitSelfIntersections(ring);
         std::sort(loops.begin(), loops.end(),
@@ -274,7 +278,13 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
         } else {
           ring = loops[0];
         }
-        if (r > 0) {
+        Ring contour;
+        for (const auto& p : sp.rings[r]) contour.push_back(sim.Apply(cv::Point2d(p)));
+        contour = RemoveDuplicateVertices(contour, 1e-6);
+        const bool pinched = RingSelfIntersects(contour);
+        if (!pinched && std::abs(std::abs(SignedArea(ring)) - before) <= 0.005 * before) {
+          // (the offset's own sliver)
+        } else if (r > 0) {
           rep->Add(Code::kPlanSpaceRepaired, Severity::kInfo, "spaces", out.id, "a self-touching hole was simplified");
         } else {
           rep->Add(Code::kPlanSpaceRepaired, Severity::kInfo, "spaces", out.id,

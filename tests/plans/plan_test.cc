@@ -1009,6 +1009,26 @@ cv::Mat3b TwoRoomSheet() {
   return img;
 }
 
+TEST(PlanPipeline, ANotchNarrowerThanAPixelIsNoRepair) {
+  // A thin wedge of ink runs from the partition into the left room: the room's contour has a
+  // notch only a few pixels wide, and moving its sides half a pixel out (to the pixel set's
+  // edge) crosses them. Closing the notch is part of finding the edge, not a repair: no
+  // PLAN_SPACE_REPAIRED finding (a 50-room plan had one on nearly every space), and the two
+  // rooms are whole.
+  cv::Mat3b sheet = TwoRoomSheet();
+  const std::vector<cv::Point> wedge = {{897, 500}, {897, 504}, {860, 502}};
+  cv::fillConvexPoly(sheet, wedge, cv::Scalar(0, 0, 0));
+  cv::Mat3b photo(1800, 3000, cv::Vec3b(110, 120, 130));  // the sheet on a wall
+  sheet.copyTo(photo(cv::Rect(300, 200, sheet.cols, sheet.rows)));
+  Report report;
+  const PlanResult r = RunPlanPipeline(Png(photo), "notch.png", nullptr, {}, &report);
+  ASSERT_EQ(r.building.storeys.size(), 1u);
+  const auto& spaces = r.building.storeys[0].spaces;
+  ASSERT_EQ(spaces.size(), 2u);
+  EXPECT_EQ(report.Count(Code::kPlanSpaceRepaired), 0u);
+  EXPECT_NEAR(Area(spaces[0].polygon) / Area(spaces[1].polygon), 1.0, 0.03) << "two rooms of a size";
+}
+
 // "0 ---- 10 m" at (x, y): a filled segment and an open one, each `half` px long and `h` px
 // high (the open one outlined in `open` at `thickness`), the labels `dy` px above it.
 void DrawScaleBar(cv::Mat3b& img, int x, int y, int half, int h, const cv::Scalar& open, int thickness, int dy,
