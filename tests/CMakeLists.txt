@@ -33,7 +33,7 @@ add_dependencies(cli_tests indoorkit)
 
 indoorkit_add_test(NAME plans_tests LABELS unit
   SOURCES plans/plan_test.cc
-  DEPS indoorkit::plans indoorkit::samples opencv_imgcodecs opencv_imgproc opencv_core)
+  DEPS indoorkit::plans indoorkit::samples opencv_imgcodecs opencv_imgproc opencv_core nlohmann_json::nlohmann_json)
 target_include_directories(plans_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # The real files in ../shared/data: exits 77 (ctest: Skipped) where they are absent.

@@ -419,7 +419,11 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   j["georeference"] = {{"georeferenced", res.georeferenced}, {"osm_building", res.osm_building},
                        {"iou", res.match_iou}, {"residual_m", res.match_residual_m},
                        {"runner_up", res.runner_up}, {"runner_up_score", res.runner_up_score},
-                       {"m_per_px", res.scale_m_per_px}, {"rotation_deg", sim.angle * 180 / M_PI}};
+                       {"m_per_px", res.scale_m_per_px}, {"rotation_deg", sim.angle * 180 / M_PI},
+                       // local = scale R(angle) (stretch x, -y) + t, from the rectified sheet's pixels
+                       {"local_from_px",
+                        {{"scale", sim.scale}, {"angle_deg", sim.angle * 180 / M_PI}, {"stretch", sim.stretch},
+                         {"t", {sim.t.x(), sim.t.y()}}}}};
   if (opt.report_timings) {
     json tm = json::object();
     for (const auto& x : res.timings) tm[x.stage] = x.ms;

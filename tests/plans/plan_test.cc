@@ -1,5 +1,6 @@
 // The plan pipeline: bad input, stages on small cases, the whole command on generated worlds.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -1493,6 +1494,24 @@ TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
   bool joined = false;
   for (const auto& f : report.findings()) joined = joined || f.code == Code::kPlanCorridorsJoined;
   EXPECT_TRUE(joined);
+  // The report's transform from the sheet's pixels to the model's metres takes the plan's
+  // box round the footprint: every footprint corner, taken back to pixels, lies in the box.
+  {
+    const nlohmann::json j = nlohmann::json::parse(r.report_json);
+    const auto& t = j["georeference"]["local_from_px"];
+    const double scale = t["scale"], angle = double(t["angle_deg"]) * M_PI / 180, stretch = t["stretch"];
+    const Vec2 off(t["t"][0], t["t"][1]);
+    const auto& b = j["extract"]["plan_box"];
+    const cv::Rect box(b[0], b[1], b[2], b[3]);
+    const double pad = 1.0 / scale;  // a metre
+    for (const Vec2& p : r.building.footprint.outer) {
+      const Vec2 d = (p - off) / scale;
+      const double x = std::cos(angle) * d.x() + std::sin(angle) * d.y(), y = -std::sin(angle) * d.x() + std::cos(angle) * d.y();
+      const cv::Point2d px(x / stretch, -y);
+      EXPECT_TRUE(px.x > box.x - pad && px.x < box.br().x + pad && px.y > box.y - pad && px.y < box.br().y + pad)
+          << px << " outside " << box;
+    }
+  }
   // Deterministic: the same photo gives the same model.
   const PlanResult again = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &report);
   EXPECT_EQ(BuildingToJson(again.building), BuildingToJson(r.building));
