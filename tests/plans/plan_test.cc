@@ -1452,6 +1452,30 @@ TEST(PlanPipeline, AStaircaseOpenToTheCorridorIsClosedInItsRoom) {
   }
 }
 
+TEST(PlanPipeline, ACourtyardWhoseWindowsAreGapsIsLeftOut) {
+  // Seed 22 (fr): the courtyard's walls have windows drawn as gaps; through them the
+  // courtyard was one space of 1100 m2 with the rooms and the corridor beside it. Shut by
+  // the closing that shuts the outline's windows, it is an empty hole clear of the outer
+  // walls, and left out of the interior: no space holds its middle.
+  samples::WorldOptions wo;
+  wo.seed = 22;
+  Report report;
+  const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
+  ASSERT_TRUE(g.result.georeferenced);
+  ASSERT_FALSE(g.world.building.footprint.holes.empty());
+  bool found = false;
+  for (const auto& f : report.findings())
+    found = found || (f.code == Code::kPlanCourtyard && f.message.find("windows") != std::string::npos);
+  EXPECT_TRUE(found);
+  // (Both models in the building's local frame, their origins within a metre.)
+  const Vec2 c = Centroid(Polygon{g.world.building.footprint.holes[0], {}});
+  for (const auto& sp : g.result.building.storeys[0].spaces) {
+    bool in = PointInRing(c, sp.polygon.outer);
+    for (const auto& h : sp.polygon.holes) in = in && !PointInRing(c, h);
+    EXPECT_FALSE(in) << sp.id << " covers the courtyard";
+  }
+}
+
 TEST(PlanPipeline, SpecksUnderTheSignsDoNotCutTheCorridors) {
   // Seed 32 (cad): the blurred rim of a sign hung on a corridor wall leaves specks of ink
   // joined to the walls through the sign; prolonged across the corridor, their ends cut it
