@@ -1720,39 +1720,41 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::findContours(closed(pr.box), cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, pr.box.tl());
     const double min_px = 20 * opt.min_space_area_m2 * s * s;
     const int away = std::max(2, int(std::lround(0.5 * s)));
+    // (On the plan's box: the holes lie in it.)
+    const cv::Rect pb = pr.box;
     cv::Mat1f thick;
-    cv::dilate(dt, thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(int(ext_px) | 1, int(ext_px) | 1)));
+    cv::dilate(dt(pb), thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(int(ext_px) | 1, int(ext_px) | 1)));
     // (Windows are faint strokes inside an exterior wall's band, as in the spaces stage.)
     cv::Mat1b band;
-    cv::dilate(dt > 0.35 * ext_px, band, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * int(ext_px) + 5, 2 * int(ext_px) + 5)));
+    cv::dilate(dt(pb) > 0.35 * ext_px, band, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * int(ext_px) + 5, 2 * int(ext_px) + 5)));
     // (Only where the plan region has an empty hole too: at 10 px/m a room's label is no
     // dark ink and its walls are as thick as the outer ones, seed 11.)
-    cv::Mat1b region_holes = cv::Mat1b::zeros(walls.size());
-    if (!pr.holes.empty()) cv::drawContours(region_holes, pr.holes, -1, 255, cv::FILLED);
+    cv::Mat1b region_holes = cv::Mat1b::zeros(pb.size());
+    if (!pr.holes.empty()) cv::drawContours(region_holes, pr.holes, -1, 255, cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX, -pb.tl());
     // (A courtyard lies among the rooms, clear of the outer walls: a corner room drawn empty
     // has two exterior walls of its four.)
     cv::Mat1b deep_inside;
     const int margin = int(std::lround(ext_px + 1.0 * s));
-    cv::erode(fp.inside, deep_inside, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * margin + 1, 2 * margin + 1)));
+    cv::erode(fp.inside(pb), deep_inside, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * margin + 1, 2 * margin + 1)));
     for (size_t i = 0; i < cs.size(); ++i) {
       if (hier[i][3] < 0 || cv::contourArea(cs[i]) < min_px) continue;  // holes only, large
-      const cv::Rect b = Padded(cv::boundingRect(cs[i]), away + 2, walls.size());
+      const cv::Rect b = Padded(cv::boundingRect(cs[i]), away + 2, walls.size()) & pb, bl = b - pb.tl();
       cv::Mat1b hole = cv::Mat1b::zeros(b.size());
       cv::drawContours(hole, cs, int(i), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -b.tl());
       cv::Mat1b core, ring;
       cv::erode(hole, core, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * away + 1, 2 * away + 1)));
       const double ink = double(cv::countNonZero((e.dark(b) | e.colour(b)) & core)) / std::max(1, cv::countNonZero(core));
-      if (ink > 0.004 || cv::countNonZero(region_holes(b) & hole) < 0.5 * cv::countNonZero(hole) ||
-          cv::countNonZero(hole & ~deep_inside(b)) > 0)
+      if (ink > 0.004 || cv::countNonZero(region_holes(bl) & hole) < 0.5 * cv::countNonZero(hole) ||
+          cv::countNonZero(hole & ~deep_inside(bl)) > 0)
         continue;
       cv::dilate(hole, ring, cv::Mat(), cv::Point(-1, -1), 3);
       ring &= ~hole;
       int n = 0, thick_n = 0;
       for (int y = 0; y < b.height; ++y)
         for (int x = 0; x < b.width; ++x)
-          if (ring(y, x) && walls(b.y + y, b.x + x) && !(faint(b.y + y, b.x + x) && band(b.y + y, b.x + x))) {
+          if (ring(y, x) && walls(b.y + y, b.x + x) && !(faint(b.y + y, b.x + x) && band(bl.y + y, bl.x + x))) {
             ++n;
-            thick_n += thick(b.y + y, b.x + x) * 2 > 0.7 * ext_px;
+            thick_n += thick(bl.y + y, bl.x + x) * 2 > 0.7 * ext_px;
           }
       const double thick_share = n > 0 ? double(thick_n) / n : 0;
       if (thick_share < 0.5) continue;
