@@ -1710,7 +1710,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   }
   // Courtyards whose walls have windows: the closing shuts the windows as it does the
   // outline's, and a courtyard is a hole of it, empty (no label, sign, route or door inside)
-  // and walled by exterior walls. Left open, the windows joined it to the rooms and the
+  // and walled by exterior walls (half its ring at least: the thinner walls between the
+  // windows). Left open, the windows joined it to the rooms and the
   // corridor beside it (seed 22: one space of 1100 m2 over the courtyard and twelve rooms).
   // (The spaces stage tells the courtyards with no windows.)
   int window_courtyards = 0;

@@ -58,16 +58,20 @@ TEST(Evaluate, CentroidErrorIsWhereTheSpacesAreNotWhereTheFootprintIs) {
   EXPECT_NEAR(r.centroid_error_m, 0.4, 1e-6);
 }
 
+// The two-room building with every corridor's outline replaced by `outline`.
+Building WithCorridorsAs(Building b, const Ring& outline) {
+  for (auto& s : b.storeys)
+    for (auto& sp : s.spaces)
+      if (sp.kind == SpaceKind::kCorridor) sp.polygon.outer = outline;
+  return b;
+}
+
 TEST(Evaluate, CentroidErrorIsNotMovedByASpaceMatchedToAPartOfItself) {
   // The georeference is exact, but the corridor (the largest space) came out as a part of
   // itself (IoU 0.65): its centroid is 1.75 m off. That is a segmentation error, shown by
   // the IoU and the boundary RMS; the centroid error is taken from the spaces matched well.
   const Building t = test::TwoRoomBuilding();
-  Building p = t;
-  for (auto& s : p.storeys)
-    for (auto& sp : s.spaces)
-      if (sp.kind == SpaceKind::kCorridor) sp.polygon.outer = test::Rect(0, 5.1, 6.5, 8);
-  const EvalResult r = Evaluate(t, p);
+  const EvalResult r = Evaluate(t, WithCorridorsAs(t, test::Rect(0, 5.1, 6.5, 8)));
   EXPECT_EQ(r.spaces.matched, 6);
   EXPECT_NEAR(r.centroid_error_m, 0.0, 1e-6);
   EXPECT_NEAR(r.rotation_error_deg, 0.0, 1e-6);
@@ -78,11 +82,7 @@ TEST(Evaluate, CentroidErrorIsNotMovedByALargeSpaceCutShortAtOneEnd) {
   // end, still matched well (IoU 0.85), their centroids 0.75 m off. The rooms sit exactly:
   // the centroid error is the spaces' median offset, 0, not their area-weighted mean (0.28).
   const Building t = test::TwoRoomBuilding();
-  Building p = t;
-  for (auto& s : p.storeys)
-    for (auto& sp : s.spaces)
-      if (sp.kind == SpaceKind::kCorridor) sp.polygon.outer = test::Rect(0, 5.1, 8.5, 8);
-  const EvalResult r = Evaluate(t, p);
+  const EvalResult r = Evaluate(t, WithCorridorsAs(t, test::Rect(0, 5.1, 8.5, 8)));
   EXPECT_EQ(r.spaces.matched, 6);
   EXPECT_NEAR(r.centroid_error_m, 0.0, 1e-6);
 }

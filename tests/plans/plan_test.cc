@@ -1353,6 +1353,15 @@ GeneratedRun RunOnGeneratedWorld(const samples::WorldOptions& wo, Report* report
   return g;
 }
 
+// The generated world of `seed` (default options) run through the pipeline; georeferenced.
+GeneratedRun RunOnSeed(uint64_t seed, Report* report) {
+  samples::WorldOptions wo;
+  wo.seed = seed;
+  GeneratedRun g = RunOnGeneratedWorld(wo, report);
+  EXPECT_TRUE(g.result.georeferenced) << "seed " << seed;
+  return g;
+}
+
 // A stair room (4.5 x 4 m) at one end of a 16 x 6 m building drawn at 18 px/m: two flights of
 // 9 steps side by side (10 tread lines each, 0.28 m apart, 2 px), each with a walking line
 // in 1 px, a red sign over two treads; its door to the corridor `door_m` wide. Blurred as a
@@ -1457,11 +1466,8 @@ TEST(PlanPipeline, ACourtyardWhoseWindowsAreGapsIsLeftOut) {
   // courtyard was one space of 1100 m2 with the rooms and the corridor beside it. Shut by
   // the closing that shuts the outline's windows, it is an empty hole clear of the outer
   // walls, and left out of the interior: no space holds its middle.
-  samples::WorldOptions wo;
-  wo.seed = 22;
   Report report;
-  const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
-  ASSERT_TRUE(g.result.georeferenced);
+  const GeneratedRun g = RunOnSeed(22, &report);
   ASSERT_FALSE(g.world.building.footprint.holes.empty());
   bool found = false;
   for (const auto& f : report.findings())
@@ -1482,11 +1488,8 @@ TEST(PlanPipeline, SpecksUnderTheSignsDoNotCutTheCorridors) {
   // into pieces (precision 0.77 before they were left alone, 0.88 after; with the scales
   // refined after the footprint match, 0.71 without the rule, 0.81 with it: one true room's
   // best piece dropped under IoU 0.5 while the mean IoU rose 0.76 -> 0.80).
-  samples::WorldOptions wo;
-  wo.seed = 32;
   Report report;
-  const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
-  ASSERT_TRUE(g.result.georeferenced);
+  const GeneratedRun g = RunOnSeed(32, &report);
   const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
   EXPECT_GT(e.spaces.precision, 0.76);
   EXPECT_GT(e.spaces.recall, 0.9);
