@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -139,8 +140,13 @@ struct Agg {
   int worlds = 0;
   Mean recall, precision, miou, kind, ref, brms, cerr, rerr, herr, herr_stairs, drec, dprec, gen, pred, eval, verr, vface;
   int true_spaces = 0, merged = 0, split = 0, poor = 0, absent = 0, views_true = 0, views_found = 0;
+  std::array<int, kSpaceKindCount> kind_true{}, kind_matched{};
   void Add(const Row& w) {
     ++worlds;
+    for (int k = 0; k < kSpaceKindCount; ++k) {
+      kind_true[size_t(k)] += w.r.spaces.true_by_kind[size_t(k)];
+      kind_matched[size_t(k)] += w.r.spaces.matched_by_kind[size_t(k)];
+    }
     true_spaces += w.r.spaces.true_count;
     merged += w.r.spaces.missed_merged;
     split += w.r.spaces.missed_split;
@@ -166,9 +172,16 @@ struct Agg {
     pred.Add(w.pred_ms);
     eval.Add(w.eval_ms);
   }
+  json ByKind() const {
+    json j = json::object();
+    for (int k = 0; k < kSpaceKindCount; ++k)
+      if (kind_true[size_t(k)] > 0)
+        j[SpaceKindName(SpaceKind(k))] = {{"true", kind_true[size_t(k)]}, {"matched", kind_matched[size_t(k)]}};
+    return j;
+  }
   json Json() const {
     auto n = [](const Mean& m) -> json { return std::isfinite(m.Get()) ? json(m.Get()) : json(nullptr); };
-    return {{"worlds", worlds}, {"recall", n(recall)}, {"precision", n(precision)}, {"mean_iou", n(miou)},
+    return {{"worlds", worlds}, {"by_kind", ByKind()}, {"recall", n(recall)}, {"precision", n(precision)}, {"mean_iou", n(miou)},
             {"kind_accuracy", n(kind)}, {"ref_accuracy", n(ref)}, {"boundary_rms_m", n(brms)},
             {"centroid_error_m", n(cerr)}, {"rotation_error_deg", n(rerr)}, {"storey_height_error_m", n(herr)},
             {"storey_height_error_stairs_m", n(herr_stairs)},
@@ -202,6 +215,16 @@ void PrintTable(const std::map<std::string, Agg>& by_style, const Agg& all) {
   };
   for (const auto& [s, a] : by_style) missed(s, a);
   missed("all", all);
+  std::cout << "\ntrue spaces matched at the IoU threshold, by their kind (matched / true):\n";
+  auto kinds = [](const std::string& name, const Agg& a) {
+    std::cout << std::left << std::setw(8) << name << std::right;
+    for (int k = 0; k < kSpaceKindCount; ++k)
+      if (a.kind_true[size_t(k)] > 0)
+        std::cout << "  " << SpaceKindName(SpaceKind(k)) << " " << a.kind_matched[size_t(k)] << "/" << a.kind_true[size_t(k)];
+    std::cout << "\n";
+  };
+  for (const auto& [s, a] : by_style) kinds(s, a);
+  kinds("all", all);
   std::cout << "\nyou-are-here marker (found of true, mean position error m, mean facing error deg):\n";
   auto views = [](const std::string& name, const Agg& a) {
     std::cout << std::left << std::setw(8) << name << std::right << std::setw(7) << a.views_found << " of " << std::setw(4)

@@ -4,7 +4,7 @@ indoorkit_add_test(NAME navmodel_tests LABELS unit
   SOURCES navmodel/geometry_test.cc navmodel/georef_test.cc navmodel/io_test.cc
           navmodel/validate_test.cc navmodel/evaluate_test.cc navmodel/catalogue_test.cc
           navmodel/solid_test.cc
-  DEPS indoorkit::navmodel)
+  DEPS indoorkit::navmodel nlohmann_json::nlohmann_json)
 
 # Reads the real files in ../shared/data; its tests skip with a reason where they are absent.
 indoorkit_add_test(NAME osm_tests LABELS unit data

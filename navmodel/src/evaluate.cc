@@ -196,6 +196,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
       continue;
     }
     res.spaces.true_count += int(ts.spaces.size());
+    for (const auto& sp : ts.spaces) ++res.spaces.true_by_kind[size_t(sp.kind)];
     for (const auto& sp : ts.spaces)
       if (!sp.ref.empty()) ++res.spaces.true_with_ref;
     int true_doors = 0;
@@ -291,6 +292,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
       if (matched) {
         ++res.spaces.matched;
         const Space& t = ts.spaces[i];
+        ++res.spaces.matched_by_kind[size_t(t.kind)];
         const Space& p = *psp[size_t(j)];
         if (t.kind == p.kind) ++kind_ok;
         if (!t.ref.empty() && NormaliseRef(t.ref) == NormaliseRef(p.ref)) ++ref_ok;
@@ -416,6 +418,11 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
 std::string EvalResultToJson(const EvalResult& r) {
   using nlohmann::json;
   auto num = [](double v) -> json { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json by_kind = json::object();  // the kinds the truth has
+  for (int k = 0; k < kSpaceKindCount; ++k)
+    if (r.spaces.true_by_kind[size_t(k)] > 0)
+      by_kind[SpaceKindName(SpaceKind(k))] = {{"true", r.spaces.true_by_kind[size_t(k)]},
+                                              {"matched", r.spaces.matched_by_kind[size_t(k)]}};
   json j = {
       {"spaces",
        {{"true_count", r.spaces.true_count},
@@ -428,7 +435,8 @@ std::string EvalResultToJson(const EvalResult& r) {
         {"true_with_ref", r.spaces.true_with_ref},
         {"ref_accuracy", num(r.spaces.ref_accuracy)},
         {"missed", {{"merged", r.spaces.missed_merged}, {"split", r.spaces.missed_split},
-                    {"poor", r.spaces.missed_poor}, {"absent", r.spaces.missed_absent}}}}},
+                    {"poor", r.spaces.missed_poor}, {"absent", r.spaces.missed_absent}}},
+        {"by_kind", by_kind}}},
       {"boundary_rms_m", num(r.boundary_rms_m)},
       {"georeferenced", r.georeferenced},
       {"centroid_error_m", num(r.centroid_error_m)},

@@ -2,6 +2,7 @@
 #include "indoorkit/navmodel/evaluate.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -138,6 +139,30 @@ TEST(Evaluate, HalfTheRoomsGiveHalfTheRecall) {
   EXPECT_NEAR(r.spaces.recall, 0.5, 1e-12);
   EXPECT_EQ(r.spaces.precision, 1.0);
   EXPECT_NEAR(r.spaces.mean_iou, 0.5, 1e-9);
+}
+
+TEST(Evaluate, MatchesAreCountedByTheTrueSpacesKind) {
+  // The two-room building (per storey a room, a staircase, a corridor; two storeys) with the
+  // staircases left out of the prediction: rooms and corridors matched, staircases not.
+  const Building t = test::TwoRoomBuilding();
+  Building p = t;
+  for (auto& s : p.storeys) {
+    std::vector<Space> keep;
+    for (const auto& sp : s.spaces)
+      if (sp.kind != SpaceKind::kStairs) keep.push_back(sp);
+    s.spaces = keep;
+  }
+  const EvalResult r = Evaluate(t, p);
+  auto at = [](const std::array<int, kSpaceKindCount>& a, SpaceKind k) { return a[size_t(k)]; };
+  EXPECT_EQ(at(r.spaces.true_by_kind, SpaceKind::kRoom), 2);
+  EXPECT_EQ(at(r.spaces.matched_by_kind, SpaceKind::kRoom), 2);
+  EXPECT_EQ(at(r.spaces.true_by_kind, SpaceKind::kStairs), 2);
+  EXPECT_EQ(at(r.spaces.matched_by_kind, SpaceKind::kStairs), 0);
+  EXPECT_EQ(at(r.spaces.matched_by_kind, SpaceKind::kCorridor), 2);
+  const nlohmann::json k = nlohmann::json::parse(EvalResultToJson(r))["spaces"]["by_kind"];
+  EXPECT_EQ(k, nlohmann::json::parse(R"({"corridor": {"matched": 2, "true": 2}, "room": {"matched": 2, "true": 2},
+                                         "stairs": {"matched": 0, "true": 2}})"))
+      << k.dump();
 }
 
 TEST(Evaluate, MissedSpacesAreToldApartByHowTheyWereMissed) {

@@ -4,6 +4,7 @@
 /// The prediction is brought into the truth's local frame through WGS84 when both are
 /// georeferenced; otherwise the frames are taken as equal and the georeference metrics are
 /// unavailable (NaN, finding EVAL_NO_GEOREFERENCE).
+#include <array>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct SpaceMetrics {
   int missed_split = 0;   ///< two or more predicted spaces lie mostly inside it
   int missed_poor = 0;    ///< one predicted space overlaps it, at 0.25 <= IoU < threshold
   int missed_absent = 0;  ///< nothing of the above: not found, or lost with the storey
+  /// True spaces and those matched, by the true space's kind (indexed by SpaceKind): how the
+  /// staircases, corridors and elevators fare apart from the rooms.
+  std::array<int, kSpaceKindCount> true_by_kind{};
+  std::array<int, kSpaceKindCount> matched_by_kind{};
 };
 
 struct DoorMetrics {

@@ -27,6 +27,8 @@ struct Provenance {
 };
 
 enum class SpaceKind { kRoom, kCorridor, kStairs, kElevator, kShaft, kUnknown };
+constexpr int kSpaceKindCount = 6;  ///< the kinds above, kUnknown the last
+static_assert(int(SpaceKind::kUnknown) + 1 == kSpaceKindCount);
 const char* SpaceKindName(SpaceKind k);
 bool ParseSpaceKind(const std::string& name, SpaceKind* out);
 
