@@ -256,7 +256,7 @@ std::function<int()> SetupEval(CLI::App* app) {
   app->add_flag("--predicted-storeys", a->predicted_storeys, "Score only the true storeys the prediction has (a plan shows one)");
   std::string footer = "Metrics (DESIGN §8): space recall/precision at IoU >= 0.5 (Hungarian matching), mean IoU,\n"
                        "kind and room-number accuracy, boundary RMS (true boundaries sampled every 0.1 m, capped\n"
-                       "at 2 m), centroid (mean offset of matched spaces) and rotation error, storey height error, door recall within 0.5 m.\n"
+                       "at 2 m), centroid (median offset of the spaces matched well) and rotation error, storey height error, door recall within 0.5 m;\nmatches counted by the true space's kind.\n"
                        "Methods for --seeds:\n";
   for (const auto& m : Methods()) footer += std::string("  ") + m.name + ": " + m.description + "\n";
   footer += "Examples:\n  indoorkit eval pred.indoor.json --truth truth.indoor.json\n"
