@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <numeric>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -128,18 +127,12 @@ bool ValidForScoring(const Polygon& p) {
   return !RingSelfIntersects(p.outer);
 }
 
-// The value below which half the weight lies (the lower one where it splits evenly).
-double WeightedMedian(const std::vector<double>& v, const std::vector<double>& w) {
-  std::vector<size_t> order(v.size());
-  std::iota(order.begin(), order.end(), size_t(0));
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
-  const double total = std::accumulate(w.begin(), w.end(), 0.0);
-  double acc = 0;
-  for (size_t i : order) {
-    acc += w[i];
-    if (acc >= 0.5 * total) return v[i];
-  }
-  return v.empty() ? kNaN : v[order.back()];
+// The median (the lower of the two middle values where their count is even); NaN if empty.
+double LowerMedian(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  const auto mid = v.begin() + std::ptrdiff_t((v.size() - 1) / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
 }
 
 bool IsDoor(const Opening& o) { return o.kind == OpeningKind::kDoor || o.kind == OpeningKind::kExit; }
@@ -396,13 +389,13 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
         // from OSM would only measure OSM's digitising. (The area-weighted mean let one long
         // corridor matched at IoU 0.81, its centroid 4.9 m off where an end was cut off, read
         // 1.03 m for a world whose rooms all sit within 0.2 m: seed 15.)
-        std::vector<double> dx, dy, votes;
-        for (size_t i = 0; i < centroid_pairs.size(); ++i) {
-          dx.push_back(centroid_pairs[i].second.x() - centroid_pairs[i].first.x());
-          dy.push_back(centroid_pairs[i].second.y() - centroid_pairs[i].first.y());
-          votes.push_back(pair_weights[i] > 0 ? 1.0 : 0.0);
-        }
-        res.centroid_error_m = Vec2(WeightedMedian(dx, votes), WeightedMedian(dy, votes)).norm();
+        std::vector<double> dx, dy;
+        for (size_t i = 0; i < centroid_pairs.size(); ++i)
+          if (pair_weights[i] > 0) {
+            dx.push_back(centroid_pairs[i].second.x() - centroid_pairs[i].first.x());
+            dy.push_back(centroid_pairs[i].second.y() - centroid_pairs[i].first.y());
+          }
+        res.centroid_error_m = Vec2(LowerMedian(dx), LowerMedian(dy)).norm();
       }
     }
     if (std::isnan(res.rotation_error_deg) && !truth.footprint.outer.empty() &&

@@ -1695,6 +1695,26 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // Walls: the wall network and the wall pieces that continue it (see WallNetwork).
   const cv::Mat1b walls = WallNetwork(raw, signs, pr.box, s, max_gap_px, ext_px);
   cv::distanceTransform(walls, dt, cv::DIST_L2, 3);
+  // Local wall thickness, to tell courtyards (all exterior walls around) from rooms.
+  cv::Mat1f thick;
+  cv::dilate(dt, thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(int(ext_px) | 1, int(ext_px) | 1)));
+  // Windows are faint strokes inside an exterior wall's band: they do not make a wall thin.
+  // A faint partition leaves the band and counts as the thin wall it is.
+  cv::Mat1b exterior_band;
+  cv::dilate(dt > 0.35 * ext_px, exterior_band,
+             cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * int(ext_px) + 5, 2 * int(ext_px) + 5)));
+  // Of a ring round a region (its box at `at`), the wall pixels (windows aside) that are
+  // exterior-thick, as a share of them; 0 with none.
+  auto exterior_share = [&](const cv::Mat1b& ring, cv::Point at) {
+    double n = 0, thick_n = 0;
+    for (int y = 0; y < ring.rows; ++y)
+      for (int x = 0; x < ring.cols; ++x)
+        if (ring(y, x) && walls(at.y + y, at.x + x) && !(faint(at.y + y, at.x + x) && exterior_band(at.y + y, at.x + x))) {
+          n += 1;
+          thick_n += thick(at.y + y, at.x + x) * 2 > 0.7 * ext_px;
+        }
+    return n > 0 ? thick_n / n : 0.0;
+  };
 
   // The building's interior: close the outline across exits and windows, fill.
   // A 3 m closing bridges exits and rows of windows; courtyards are far wider and stay open
@@ -1723,11 +1743,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     const int away = std::max(2, int(std::lround(0.5 * s)));
     // (On the plan's box: the holes lie in it.)
     const cv::Rect pb = pr.box;
-    cv::Mat1f thick;
-    cv::dilate(dt(pb), thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(int(ext_px) | 1, int(ext_px) | 1)));
-    // (Windows are faint strokes inside an exterior wall's band, as in the spaces stage.)
-    cv::Mat1b band;
-    cv::dilate(dt(pb) > 0.35 * ext_px, band, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * int(ext_px) + 5, 2 * int(ext_px) + 5)));
     // (Only where the plan region has an empty hole too: at 10 px/m a room's label is no
     // dark ink and its walls are as thick as the outer ones, seed 11.)
     cv::Mat1b region_holes = cv::Mat1b::zeros(pb.size());
@@ -1750,15 +1765,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         continue;
       cv::dilate(hole, ring, cv::Mat(), cv::Point(-1, -1), 3);
       ring &= ~hole;
-      int n = 0, thick_n = 0;
-      for (int y = 0; y < b.height; ++y)
-        for (int x = 0; x < b.width; ++x)
-          if (ring(y, x) && walls(b.y + y, b.x + x) && !(faint(b.y + y, b.x + x) && band(bl.y + y, bl.x + x))) {
-            ++n;
-            thick_n += thick(bl.y + y, bl.x + x) * 2 > 0.7 * ext_px;
-          }
-      const double thick_share = n > 0 ? double(thick_n) / n : 0;
-      if (thick_share < 0.5) continue;
+      if (exterior_share(ring, b.tl()) < 0.5) continue;
       fp.inside(b).setTo(0, hole);
       ++window_courtyards;
     }
@@ -2355,14 +2362,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
                     std::to_string(opened) + " bridge(s) wider than a door between two corridors opened: one corridor");
     }
   }
-  // Local wall thickness, to tell courtyards (all exterior walls around) from rooms.
-  cv::Mat1f thick;
-  cv::dilate(dt, thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(int(ext_px) | 1, int(ext_px) | 1)));
-  // Windows are faint strokes inside an exterior wall's band: they do not make a wall thin.
-  // A faint partition leaves the band and counts as the thin wall it is.
-  cv::Mat1b exterior_band;
-  cv::dilate(dt > 0.35 * ext_px, exterior_band,
-             cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * int(ext_px) + 5, 2 * int(ext_px) + 5)));
   // The walls' pixels within face_growth_px of a free region, each given to its nearest
   // region (a wall between two spaces is shared halfway). Never the walls' centre lines: a
   // thin wall with one region on both sides (a partition's stub in a room merged with its
@@ -2403,20 +2402,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::Mat1b ring;
     cv::dilate(m, ring, cv::Mat(), cv::Point(-1, -1), 2);
     ring &= ~m;
-    double thick_px = 0, ring_n = 0;
-    for (int y = 0; y < ring.rows; ++y)
-      for (int x = 0; x < ring.cols; ++x)
-        if (ring(y, x) && walls(pad.y + y, pad.x + x) &&
-            !(faint(pad.y + y, pad.x + x) && exterior_band(pad.y + y, pad.x + x))) {
-          ring_n += 1;
-          thick_px += thick(pad.y + y, pad.x + x) * 2 > 0.7 * ext_px;
-        }
     // A courtyard is enclosed by exterior walls and empty: no labels, signs or routes in it.
     const double ink_inside = double(cv::countNonZero((e.dark(pad) | e.colour(pad)) & m)) +
                               double(cv::countNonZero(raw(pad) & ~m & ~walls(pad)));
     // (Windows drawn in the courtyard's walls make them look thinner: with no ink at all
     // inside, most of the ring being exterior wall is enough.)
-    const double thick_share = ring_n > 0 ? thick_px / ring_n : 0;
+    const double thick_share = exterior_share(ring, pad.tl());
     if (area > 20 * min_area_px && ((thick_share > 0.93 && ink_inside < 0.004 * area) ||
                                     (thick_share > 0.8 && ink_inside < 0.0005 * area))) {
       ++courtyards;
