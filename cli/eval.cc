@@ -107,6 +107,7 @@ void PrintResult(const EvalResult& r) {
             << "  mean IoU          " << F(r.spaces.mean_iou, 3) << "\n"
             << "  kind accuracy     " << F(r.spaces.kind_accuracy, 3) << "\n"
             << "  ref accuracy      " << F(r.spaces.ref_accuracy, 3) << " (" << r.spaces.true_with_ref << " refs)\n"
+            << "  shown ref acc.    " << F(r.spaces.shown_ref_accuracy, 3) << " (" << r.spaces.true_with_shown_ref << " refs shown)\n"
             << "boundary RMS        " << F(r.boundary_rms_m, 3) << " m\n"
             << "georeference        " << (r.georeferenced ? "" : "(not georeferenced) ") << "centroid error "
             << F(r.centroid_error_m, 3) << " m, rotation error " << F(r.rotation_error_deg, 3) << " deg\n"
@@ -138,7 +139,7 @@ struct Mean {
 
 struct Agg {
   int worlds = 0;
-  Mean recall, precision, miou, kind, ref, brms, cerr, rerr, herr, herr_stairs, drec, dprec, gen, pred, eval, verr, vface;
+  Mean recall, precision, miou, kind, ref, ref_shown, brms, cerr, rerr, herr, herr_stairs, drec, dprec, gen, pred, eval, verr, vface;
   int true_spaces = 0, merged = 0, split = 0, poor = 0, absent = 0, views_true = 0, views_found = 0;
   std::array<int, kSpaceKindCount> kind_true{}, kind_matched{};
   void Add(const Row& w) {
@@ -161,6 +162,7 @@ struct Agg {
     miou.Add(w.r.spaces.mean_iou);
     kind.Add(w.r.spaces.kind_accuracy);
     ref.Add(w.r.spaces.ref_accuracy);
+    ref_shown.Add(w.r.spaces.shown_ref_accuracy);
     brms.Add(w.r.boundary_rms_m);
     cerr.Add(w.r.centroid_error_m);
     rerr.Add(w.r.rotation_error_deg);
@@ -182,7 +184,8 @@ struct Agg {
   json Json() const {
     auto n = [](const Mean& m) -> json { return std::isfinite(m.Get()) ? json(m.Get()) : json(nullptr); };
     return {{"worlds", worlds}, {"by_kind", ByKind()}, {"recall", n(recall)}, {"precision", n(precision)}, {"mean_iou", n(miou)},
-            {"kind_accuracy", n(kind)}, {"ref_accuracy", n(ref)}, {"boundary_rms_m", n(brms)},
+            {"kind_accuracy", n(kind)}, {"ref_accuracy", n(ref)}, {"shown_ref_accuracy", n(ref_shown)},
+            {"boundary_rms_m", n(brms)},
             {"centroid_error_m", n(cerr)}, {"rotation_error_deg", n(rerr)}, {"storey_height_error_m", n(herr)},
             {"storey_height_error_stairs_m", n(herr_stairs)},
             {"door_recall", n(drec)}, {"door_precision", n(dprec)}, {"generate_ms", n(gen)},
@@ -194,13 +197,13 @@ struct Agg {
 
 void PrintTable(const std::map<std::string, Agg>& by_style, const Agg& all) {
   std::cout << std::left << std::setw(8) << "style" << std::right << std::setw(7) << "worlds" << std::setw(8) << "recall"
-            << std::setw(8) << "prec" << std::setw(7) << "mIoU" << std::setw(7) << "kind" << std::setw(7) << "ref"
+            << std::setw(8) << "prec" << std::setw(7) << "mIoU" << std::setw(7) << "kind" << std::setw(7) << "ref" << std::setw(7) << "refS"
             << std::setw(9) << "bRMS_m" << std::setw(9) << "cent_m" << std::setw(8) << "rot_d" << std::setw(8)
             << "hgt_m" << std::setw(8) << "hgtS_m" << std::setw(8) << "doorR" << std::setw(9) << "gen_ms" << std::setw(9) << "pred_ms" << "\n";
   auto line = [](const std::string& name, const Agg& a) {
     std::cout << std::left << std::setw(8) << name << std::right << std::setw(7) << a.worlds << std::setw(8)
               << F(a.recall.Get(), 3) << std::setw(8) << F(a.precision.Get(), 3) << std::setw(7) << F(a.miou.Get(), 3)
-              << std::setw(7) << F(a.kind.Get(), 3) << std::setw(7) << F(a.ref.Get(), 3) << std::setw(9)
+              << std::setw(7) << F(a.kind.Get(), 3) << std::setw(7) << F(a.ref.Get(), 3) << std::setw(7) << F(a.ref_shown.Get(), 3) << std::setw(9)
               << F(a.brms.Get(), 3) << std::setw(9) << F(a.cerr.Get(), 3) << std::setw(8) << F(a.rerr.Get(), 2)
               << std::setw(8) << F(a.herr.Get(), 3) << std::setw(8) << F(a.herr_stairs.Get(), 3) << std::setw(8) << F(a.drec.Get(), 3) << std::setw(9)
               << F(a.gen.Get(), 0) << std::setw(9) << F(a.pred.Get(), 0) << "\n";
@@ -256,7 +259,7 @@ std::function<int()> SetupEval(CLI::App* app) {
   app->add_flag("--predicted-storeys", a->predicted_storeys, "Score only the true storeys the prediction has (a plan shows one)");
   std::string footer = "Metrics (DESIGN §8): space recall/precision at IoU >= 0.5 (Hungarian matching), mean IoU,\n"
                        "kind and room-number accuracy, boundary RMS (true boundaries sampled every 0.1 m, capped\n"
-                       "at 2 m), centroid (median offset of the spaces matched well) and rotation error, storey height error, door recall within 0.5 m;\nmatches counted by the true space's kind.\n"
+                       "at 2 m), centroid (median offset of the spaces matched well) and rotation error, storey height error, door recall within 0.5 m;\nmatches counted by the true space's kind. With --seeds, refS is the room-number accuracy over\nthe numbers the world's plan prints (rooms too small for a label at the sheet's type size have none).\n"
                        "Methods for --seeds:\n";
   for (const auto& m : Methods()) footer += std::string("  ") + m.name + ": " + m.description + "\n";
   footer += "Examples:\n  indoorkit eval pred.indoor.json --truth truth.indoor.json\n"
@@ -303,6 +306,7 @@ std::function<int()> SetupEval(CLI::App* app) {
         const auto t2 = std::chrono::steady_clock::now();
         EvalOptions eo;
         eo.predicted_storeys_only = method->one_storey;
+        eo.refs_shown = w.refs_shown;
         const EvalResult r = Evaluate(w.building, pred, eo, &report);
         const auto t3 = std::chrono::steady_clock::now();
         auto ms = [](auto x, auto y) { return std::chrono::duration<double, std::milli>(y - x).count(); };

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <unordered_map>
 
 #include "indoorkit/navmodel/error.h"
@@ -173,7 +174,8 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   double sq_sum = 0;
   size_t samples = 0;
   double iou_sum = 0;
-  int kind_ok = 0, ref_ok = 0;
+  int kind_ok = 0, ref_ok = 0, shown_ref_ok = 0;
+  const std::set<std::string> shown(opt.refs_shown.begin(), opt.refs_shown.end());
   double door_err_sum = 0;
   double height_err = kNaN, height_err_stairs = kNaN;
   double view_err_sum = 0, facing_err_sum = 0;
@@ -191,7 +193,10 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
     res.spaces.true_count += int(ts.spaces.size());
     for (const auto& sp : ts.spaces) ++res.spaces.true_by_kind[size_t(sp.kind)];
     for (const auto& sp : ts.spaces)
-      if (!sp.ref.empty()) ++res.spaces.true_with_ref;
+      if (!sp.ref.empty()) {
+        ++res.spaces.true_with_ref;
+        if (shown.count(sp.id)) ++res.spaces.true_with_shown_ref;
+      }
     int true_doors = 0;
     for (const auto& o : ts.openings)
       if (IsDoor(o)) ++true_doors;
@@ -288,7 +293,10 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
         ++res.spaces.matched_by_kind[size_t(t.kind)];
         const Space& p = *psp[size_t(j)];
         if (t.kind == p.kind) ++kind_ok;
-        if (!t.ref.empty() && NormaliseRef(t.ref) == NormaliseRef(p.ref)) ++ref_ok;
+        if (!t.ref.empty() && NormaliseRef(t.ref) == NormaliseRef(p.ref)) {
+          ++ref_ok;
+          if (shown.count(t.id)) ++shown_ref_ok;
+        }
         centroid_pairs.push_back({Centroid(t.polygon), Centroid(pp[size_t(j)])});
         pair_weights.push_back(Area(t.polygon));
         pair_iou.push_back(v);
@@ -338,6 +346,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   s.mean_iou = s.true_count ? iou_sum / s.true_count : kNaN;
   s.kind_accuracy = s.matched ? double(kind_ok) / s.matched : kNaN;
   s.ref_accuracy = s.true_with_ref ? double(ref_ok) / s.true_with_ref : kNaN;
+  s.shown_ref_accuracy = s.true_with_shown_ref ? double(shown_ref_ok) / s.true_with_shown_ref : kNaN;
   res.boundary_rms_m = samples ? std::sqrt(sq_sum / double(samples)) : kNaN;
   res.storey_height_error_m = height_err;
   res.storey_height_error_stairs_m = height_err_stairs;
@@ -427,6 +436,8 @@ std::string EvalResultToJson(const EvalResult& r) {
         {"kind_accuracy", num(r.spaces.kind_accuracy)},
         {"true_with_ref", r.spaces.true_with_ref},
         {"ref_accuracy", num(r.spaces.ref_accuracy)},
+        {"true_with_shown_ref", r.spaces.true_with_shown_ref},
+        {"shown_ref_accuracy", num(r.spaces.shown_ref_accuracy)},
         {"missed", {{"merged", r.spaces.missed_merged}, {"split", r.spaces.missed_split},
                     {"poor", r.spaces.missed_poor}, {"absent", r.spaces.missed_absent}}},
         {"by_kind", by_kind}}},

@@ -229,6 +229,18 @@ TEST(Evaluate, StoreyHeightAndRefs) {
   flat.storeys[0].stairs.clear();
   EXPECT_TRUE(std::isnan(Evaluate(flat, p).storey_height_error_stairs_m));  // no stairs drawn
   EXPECT_NEAR(r.spaces.ref_accuracy, 0.5, 1e-12);  // one of the two refs is wrong
+  EXPECT_TRUE(std::isnan(r.spaces.shown_ref_accuracy));  // which refs the input shows: not given
+  // Only the upper storey's room number is shown (printed on its plan): the misread one below
+  // does not count against the shown-ref accuracy.
+  ASSERT_GE(t.storeys.size(), 2u);
+  EvalOptions shown;
+  shown.refs_shown = {t.storeys[1].spaces[0].id};
+  const EvalResult s = Evaluate(t, p, shown);
+  EXPECT_EQ(s.spaces.true_with_shown_ref, 1);
+  EXPECT_NEAR(s.spaces.shown_ref_accuracy, 1.0, 1e-12);
+  EXPECT_NEAR(s.spaces.ref_accuracy, 0.5, 1e-12);
+  shown.refs_shown = {t.storeys[0].spaces[0].id};
+  EXPECT_NEAR(Evaluate(t, p, shown).spaces.shown_ref_accuracy, 0.0, 1e-12);
 }
 
 TEST(Evaluate, YouAreHereMarkerIsScored) {

@@ -20,6 +20,9 @@ struct EvalOptions {
   double door_radius_m = 0.5;          ///< a door matches within this distance
   /// Score only the true storeys the prediction has (a plan shows one storey).
   bool predicted_storeys_only = false;
+  /// The ids of the true spaces whose ref the input shows (a plan prints the numbers of the
+  /// rooms large enough for one): the shown-ref accuracy counts those only (NaN when empty).
+  std::vector<std::string> refs_shown;
   void Check() const;
 };
 
@@ -33,6 +36,8 @@ struct SpaceMetrics {
   double kind_accuracy = 0; ///< over matched pairs; NaN when none matched
   int true_with_ref = 0;
   double ref_accuracy = 0;  ///< over true spaces with a ref; NaN when none has one
+  int true_with_shown_ref = 0;
+  double shown_ref_accuracy = 0;  ///< the same over EvalOptions::refs_shown; NaN when unknown or none
   /// Why the unmatched true spaces were missed (they sum to true_count - matched):
   int missed_merged = 0;  ///< half of it lies in a predicted space that also holds half of another true space
   int missed_split = 0;   ///< two or more predicted spaces lie mostly inside it

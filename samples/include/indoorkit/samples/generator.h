@@ -53,6 +53,9 @@ struct World {
   std::vector<uint8_t> photo_jpg;  ///< empty when options.photo is false
   std::string osm_xml;
   std::string metadata_json;
+  /// The ids of the plan storey's spaces whose ref the sheet prints (rooms too small for a
+  /// label at the sheet's type size have none): what a reader of the plan can know.
+  std::vector<std::string> refs_shown;
 };
 
 /// Throws CheckError on bad options.
