@@ -15,7 +15,7 @@ namespace indoorkit::cli {
 std::function<int()> SetupPlan(CLI::App* app) {
   struct Args {
     std::string photo, osm, building, near, out, scale;
-    int storey = 0, min_label_px = 12;
+    int storey = 0, min_label_px = ExtractOptions().min_label_px;
     double riser = 0.17, height = 3.0;
     bool timings = false;
   };
@@ -29,7 +29,7 @@ std::function<int()> SetupPlan(CLI::App* app) {
   app->add_option("--riser", a->riser, "Riser height for counted steps (m)")->check(CLI::Range(0.1, 0.25));
   app->add_option("--scale", a->scale, "Without OSM: metres per pixel of the rectified sheet, or 1:N@DPI");
   app->add_option("--min-label-px", a->min_label_px,
-                  "Room labels lower than this (rectified sheet px) are not read; 8 reads small labels too, ~12 ms each")
+                  "Room labels lower than this (rectified sheet px) are not read (below ~8 px Tesseract reads few right)")
       ->check(CLI::Range(4, 200));
   app->add_flag("--timings", a->timings,
                "Write each stage's time (ms) into report.json; without it the same inputs give byte-identical files");

@@ -11,3 +11,8 @@ target_link_libraries(indoorkit_plans PRIVATE PkgConfig::TESSERACT)
 # Room labels are read by two engines side by side (plans/src/ocr.cc).
 find_package(Threads REQUIRED)
 target_link_libraries(indoorkit_plans PRIVATE Threads::Threads)
+# Tesseract's LSTM runs its gates in OpenMP sections; an engine per thread is faster with a
+# team of one (text_reader.cc sets it: OMP_THREAD_LIMIT is read only at program start).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+set_source_files_properties(src/text_reader.cc PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+target_link_libraries(indoorkit_plans PRIVATE ${OpenMP_CXX_LIBRARIES})

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <thread>
 
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/io.h"
@@ -244,8 +246,11 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
   const std::vector<Vec2> ps = Sample(P, 300);
   double second = 0;
   std::string second_key;
-  for (const OsmBuilding* b : candidates) {
-    if (b->parts.empty()) continue;
+  // Each candidate's best fit; the candidates are fitted on two threads (independent), the
+  // best taken in the candidates' order.
+  auto fit_one = [&](const OsmBuilding* b) {
+    std::pair<double, Match> fit{-1.0, Match{}};
+    if (b->parts.empty()) return fit;
     const Vec2 c = b->CentroidLonLat();
     const Georeference geo = Georeference::FromOrigin(c.y(), c.x());
     // The largest part carries the match; holes count for the overlap.
@@ -261,12 +266,12 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
       parts.push_back(q);
     }
     const Polygon& Q = parts[big];
-    if (Area(Q) < 4) continue;
+    if (Area(Q) < 4) return fit;
     double qa = 0;  // the footprint's area, all parts
     for (const auto& q : parts) qa += Area(q);
     const std::vector<Vec2> qs = Sample(Q.outer, 300);
-    double local_best = -1;
-    Match m;
+    double& local_best = fit.first;
+    Match& m = fit.second;
     for (int k = 0; k < 4; ++k) {
       double angle = DominantAxisRad(Q.outer) - axis_p + k * M_PI / 2;
       double scale = std::sqrt(Area(Q) / area_p);
@@ -308,6 +313,32 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
         m.residual_m = RmsToBoundary(Pt.outer, Q);
       }
     }
+    return fit;
+  };
+  std::vector<std::pair<double, Match>> fits(candidates.size(), {-1.0, Match{}});
+  {
+    std::exception_ptr failed;
+    std::thread other([&] {
+      try {
+        for (size_t i = 1; i < candidates.size(); i += 2) fits[i] = fit_one(candidates[i]);
+      } catch (...) {
+        failed = std::current_exception();
+      }
+    });
+    try {
+      for (size_t i = 0; i < candidates.size(); i += 2) fits[i] = fit_one(candidates[i]);
+    } catch (...) {
+      other.join();
+      throw;
+    }
+    other.join();
+    if (failed) std::rethrow_exception(failed);
+  }
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const OsmBuilding* b = candidates[i];
+    const double local_best = fits[i].first;
+    const Match& m = fits[i].second;
+    if (local_best < 0) continue;
     if (local_best > best.score) {
       if (best.building) {
         second = best.score;

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
+#include <memory>
 #include <thread>
 
 #include "stages.h"
@@ -23,13 +25,233 @@ bool LooksLikeRoomNumber(const std::string& s) {
   return digits >= 1 && s.front() != '.' && s.front() != '-' && s.back() != '.' && s.back() != '-';
 }
 
+// A room number's shape: digits as '9', letters as 'A', separators as they are.
+std::string Shape(const std::string& s) {
+  std::string out = s;
+  for (char& c : out) {
+    if (std::isdigit(static_cast<unsigned char>(c))) c = '9';
+    else if (std::isalpha(static_cast<unsigned char>(c))) c = 'A';
+  }
+  return out;
+}
+
+// The digit Tesseract takes a blurred letter for, and the letters it takes a digit for.
+char DigitFor(char letter) {
+  switch (letter) {
+    case 'O': case 'D': case 'Q': case 'U': return '0';
+    case 'I': case 'L': case 'J': return '1';
+    case 'Z': return '2';
+    case 'A': return '4';
+    case 'S': return '5';
+    case 'G': return '6';
+    case 'T': return '7';
+    case 'B': return '8';
+    default: return 0;
+  }
+}
+const char* LettersFor(char digit) {
+  switch (digit) {
+    case '0': return "ODQ";
+    case '1': return "IL";
+    case '2': return "Z";
+    case '4': return "A";
+    case '3': return "B";
+    case '5': return "SB";
+    case '6': return "GB";
+    case '8': return "B";
+    default: return "";
+  }
+}
+
+}  // namespace
+
+int FitToNumberingScheme(std::vector<std::string>* reads) {
+  // The scheme: the shape most reads have (at least 3, at least half of the room numbers).
+  std::map<std::string, int> shapes;
+  int valid = 0;
+  for (const auto& r : *reads)
+    if (LooksLikeRoomNumber(r)) ++valid, ++shapes[Shape(r)];
+  std::string scheme;
+  int most = 0;
+  for (const auto& [sh, n] : shapes)
+    if (n > most) most = n, scheme = sh;
+  if (most < 3 || 2 * most < valid) return 0;
+  const size_t len = scheme.size();
+  // What the reads of that shape have at each position.
+  std::vector<std::map<char, int>> seen(len);
+  for (const auto& r : *reads)
+    if (Shape(r) == scheme)
+      for (size_t i = 0; i < len; ++i) ++seen[i][r[i]];
+  auto constant = [&](size_t i, double share) -> char {  // the character nearly all have there
+    for (const auto& [c, n] : seen[i])
+      if (n >= share * most) return c;
+    return 0;
+  };
+  // A read of the scheme's length whose characters of the wrong kind are the usual confusions.
+  auto fit = [&](std::string r) -> std::string {
+    if (r.size() != len) return {};
+    for (size_t i = 0; i < len; ++i) {
+      const char want = scheme[i];
+      const bool digit = std::isdigit(static_cast<unsigned char>(r[i])), letter = std::isalpha(static_cast<unsigned char>(r[i]));
+      if (want == '9' && !digit) {
+        if (!letter || !DigitFor(r[i])) return {};
+        r[i] = DigitFor(r[i]);
+      } else if (want == 'A' && !letter) {
+        if (!digit) return {};
+        // The confusable letter most reads have there (a wing's letter the plan uses).
+        char best = 0;
+        int n_best = 0;
+        for (const char* c = LettersFor(r[i]); *c; ++c) {
+          const auto it = seen[i].find(*c);
+          if (it != seen[i].end() && it->second > n_best) n_best = it->second, best = *c;
+        }
+        if (!best) return {};
+        r[i] = best;
+      } else if (want != '9' && want != 'A' && r[i] != want) {
+        if (r[i] != '.' && r[i] != '-') return {};
+        r[i] = want;
+      }
+    }
+    return r;
+  };
+  int changed = 0;
+  for (auto& r : *reads) {
+    if (r.empty() || Shape(r) == scheme) continue;
+    std::string f = fit(r);
+    // A separator lost in the blur ("A217" for "A-217").
+    for (size_t j = 0; f.empty() && j < len && r.size() + 1 == len; ++j)
+      if (scheme[j] != '9' && scheme[j] != 'A') f = fit(r.substr(0, j) + scheme[j] + r.substr(j));
+    // A leading letter or field every other read shares, not read ("04" for "E04").
+    for (size_t k = 1; f.empty() && k <= 2 && r.size() + k == len; ++k) {
+      std::string head;
+      for (size_t i = 0; i < k; ++i)
+        if (const char c = constant(i, 0.9)) head += c;
+      if (head.size() == k) f = fit(head + r);
+    }
+    if (!f.empty() && f != r) r = f, ++changed;
+  }
+  // The leading field (before the first separator; without one, the leading letters) is the
+  // storey or the building part, the same on one plan: where nearly all reads agree on a
+  // character there, a read that differs is a misread. (A letter per wing is no such letter:
+  // none has nine reads in ten.)
+  size_t lead = scheme.find_first_of(".-");
+  if (lead == std::string::npos) lead = scheme.find('9');
+  if (most >= 5)
+    for (size_t i = 0; i < lead && i < len; ++i) {
+      const char c = constant(i, scheme[i] == '9' ? 0.8 : 0.9);
+      if (!c) continue;
+      for (auto& r : *reads)
+        if (Shape(r) == scheme && r[i] != c) r[i] = c, ++changed;
+    }
+  return changed;
+}
+
+namespace {
+
+// The box of each room's number (empty where none): words of solid glyphs (joined along
+// their rows across half the median glyph height; at least 1.2 times as wide as tall, neither
+// sparse specks nor a solid bar, at most three glyphs high: no door's arc or sign), the room
+// the one most of the word lies in. A room's number is set larger than the names under it:
+// of the words in rooms, those at least 0.7 of the 80th percentile height are the numbers'
+// class (no larger than 1.6 of it); a room's number is its tallest such word, the upper of
+// two as tall.
+// A label's box run on along its rows over ink the wall image took (a label joined to a door's
+// arc is a wall there): columns of ink within the label's rows, up to `join` px apart and three
+// label heights far, and none in the bands just above and below it (a wall or an arc across).
+cv::Rect RunOnAlongRows(const cv::Mat1b& ink, cv::Rect b, int join) {
+  const int m = std::max(2, b.height / 4);
+  const int y0 = b.y, y1 = b.br().y;
+  if (y0 - m < 0 || y1 + m > ink.rows) return b;
+  auto any = [&](int x, int from, int to) {
+    for (int y = from; y < to; ++y)
+      if (ink(y, x)) return true;
+    return false;
+  };
+  for (const int dir : {1, -1}) {
+    int last = dir > 0 ? b.br().x - 1 : b.x, gap = 0;
+    for (int x = last + dir, steps = 0; x >= 0 && x < ink.cols && steps < 3 * b.height; x += dir, ++steps) {
+      if (any(x, y0 - m, y0) || any(x, y1, y1 + m)) break;
+      if (any(x, y0, y1)) last = x, gap = 0;
+      else if (++gap > join) break;
+    }
+    if (dir > 0) b.width = last + 1 - b.x;
+    else b.width += b.x - last, b.x = last;
+  }
+  return b;
+}
+
+std::vector<cv::Rect> RoomNumberBoxes(const cv::Mat1b& glyphs_all, const cv::Mat1b& ink, const FloorPlanPx& fp,
+                                      double px_per_m) {
+  std::vector<cv::Rect> out(fp.spaces.size());
+  const cv::Rect roi = fp.plan_box & cv::Rect(0, 0, glyphs_all.cols, glyphs_all.rows);
+  if (roi.area() <= 0) return out;
+  const cv::Mat1b glyphs = glyphs_all(roi);
+  cv::Mat1i owner(glyphs.size(), -1);
+  for (size_t i = 0; i < fp.spaces.size(); ++i)
+    if (fp.spaces[i].kind == SpaceKind::kRoom)
+      cv::fillPoly(owner, std::vector<std::vector<cv::Point>>{fp.spaces[i].rings[0]}, int(i), cv::LINE_8, 0, -roi.tl());
+  std::vector<int> heights;
+  {
+    cv::Mat1i gl, gs;
+    cv::Mat gc;
+    const int gn = cv::connectedComponentsWithStats(glyphs, gl, gs, gc, 8, CV_32S);
+    for (int k = 1; k < gn; ++k)
+      if (gs(k, cv::CC_STAT_HEIGHT) >= 3 && gs(k, cv::CC_STAT_AREA) >= 4 && gs(k, cv::CC_STAT_HEIGHT) <= 1.5 * px_per_m)
+        heights.push_back(gs(k, cv::CC_STAT_HEIGHT));
+  }
+  if (heights.empty()) return out;
+  std::nth_element(heights.begin(), heights.begin() + long(heights.size() / 2), heights.end());
+  const int glyph_h = heights[heights.size() / 2];
+  const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
+  struct Word {
+    cv::Rect box;
+    int room;
+  };
+  std::vector<Word> words;
+  for (cv::Rect r : JoinedWords(glyphs, join)) {
+    r.x += join, r.width -= 2 * join;
+    r &= cv::Rect(0, 0, glyphs.cols, glyphs.rows);
+    if (r.width <= 0 || r.height < 3 || r.height > 3 * glyph_h || r.width < 1.2 * r.height) continue;
+    const double fill = double(cv::countNonZero(glyphs(r))) / r.area();
+    if (fill < 0.15 || fill > 0.9) continue;
+    // The room most of the word's ink lies in.
+    std::map<int, int> votes;
+    int ink = 0;
+    for (int y = r.y; y < r.br().y; ++y)
+      for (int x = r.x; x < r.br().x; ++x)
+        if (glyphs(y, x)) ++ink, ++votes[owner(y, x)];
+    int room = -1, most = 0;
+    for (const auto& [k, n] : votes)
+      if (n > most) most = n, room = k;
+    if (room < 0 || 2 * most < ink) continue;
+    words.push_back({r + roi.tl(), room});
+  }
+  if (words.empty()) return out;
+  std::vector<int> wh;
+  for (const auto& w : words) wh.push_back(w.box.height);
+  std::sort(wh.begin(), wh.end());
+  const double tall = wh[std::min(wh.size() - 1, size_t(0.8 * double(wh.size())))];
+  for (const auto& w : words) {
+    if (w.box.height < 0.7 * tall || w.box.height > 1.6 * tall) continue;
+    cv::Rect& best = out[size_t(w.room)];
+    if (best.area() == 0 || w.box.height > best.height || (w.box.height == best.height && w.box.y < best.y)) best = w.box;
+  }
+  for (auto& b : out)
+    if (b.area() > 0) b = RunOnAlongRows(ink, b, join);
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr, const FloorPlanPx& fp,
-                                         double px_per_m, int min_label_px, Report* report) {
+                                         double px_per_m, int min_label_px, Report* report, TextLineReader* first,
+                                         TextLineReader* second) {
   std::vector<std::string> refs(fp.spaces.size());
   static const char* const kRoomNumberAlphabet = "0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ";
-  TextLineReader reader(kRoomNumberAlphabet);
+  std::unique_ptr<TextLineReader> own;
+  if (!first) own = std::make_unique<TextLineReader>(kRoomNumberAlphabet);
+  TextLineReader& reader = first ? *first : *own;
+  reader.SetWhitelist(kRoomNumberAlphabet);
   int too_small = 0;
   bool warned = false;
   // Solid ink: the faint-line response would blur glyphs into taller blobs.
@@ -37,36 +259,11 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   int read = 0;
   std::vector<size_t> words_of;      // the space of each word read
   std::vector<cv::Rect> word_boxes;
+  const std::vector<cv::Rect> label = RoomNumberBoxes(glyphs_all, e.dark & ~e.faint, fp, px_per_m);
   for (size_t i = 0; i < fp.spaces.size(); ++i) {
-    const auto& sp = fp.spaces[i];
-    if (sp.kind != SpaceKind::kRoom) continue;
-    const cv::Rect box = cv::boundingRect(sp.rings[0]) & cv::Rect(0, 0, glyphs_all.cols, glyphs_all.rows);
-    if (box.area() <= 0) continue;
-    cv::Mat1b mask = cv::Mat1b::zeros(box.size());
-    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{sp.rings[0]}, 255, cv::LINE_8, 0, -box.tl());
-    cv::erode(mask, mask, cv::Mat(), cv::Point(-1, -1), 2);
-    cv::Mat1b g = glyphs_all(box) & mask;
-    if (cv::countNonZero(g) < 10) continue;
-    // Words: glyphs joined horizontally; the tallest word is the number (set in bold, larger).
-    // Glyph gaps scale with the glyphs: join by a fraction of the tallest glyph.
-    int tallest = 0;
-    {
-      cv::Mat1i gl, gs;
-      cv::Mat gc;
-      const int gn = cv::connectedComponentsWithStats(g, gl, gs, gc, 8, CV_32S);
-      for (int k = 1; k < gn; ++k)
-        tallest = std::max(tallest, gs(k, cv::CC_STAT_HEIGHT));
-    }
-    const int join = std::max(2, int(0.45 * tallest));
-    (void)px_per_m;
-    cv::Rect best;
-    for (const cv::Rect& r : JoinedWords(g, join)) {
-      if (r.height < 6 || r.width < r.height) continue;
-      if (r.height > best.height || (r.height == best.height && r.width > best.width)) best = r;
-    }
+    const cv::Rect& best = label[i];
     if (best.area() == 0) continue;
-    // Below ~12 px Tesseract reads few labels right, at ~12 ms a label: not read by default
-    // (min_label_px), counted.
+    // Below ~8 px Tesseract reads few labels right: not read (min_label_px), counted.
     if (best.height < min_label_px) {
       ++too_small;
       continue;
@@ -79,12 +276,15 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       break;
     }
     words_of.push_back(i);
-    word_boxes.push_back(best + box.tl() - cv::Point(3, 3) + cv::Size(6, 6));
+    word_boxes.push_back(best - cv::Point(3, 3) + cv::Size(6, 6));
   }
   // All labels in one pass per engine (one call per label cost ~18 ms each), the labels dealt
-  // alternately to two engines running side by side (the second starts in its own thread).
-  // The deal is fixed, so the texts are the same from run to run.
+  // alternately to two engines running side by side (the second in a thread of its own; one
+  // started for it when none is given). Sharpened: the labels of plans drawn small are
+  // 8-12 px high and blurred by the photo (seeds 1, 8, 14, 18, 24, 30: labels read right
+  // 0.59 -> 0.85). The deal is fixed, so the texts are the same from run to run.
   std::vector<std::string> texts(word_boxes.size());
+  constexpr double kLabelHeightPx = 48, kSharpen = 3;
   if (!word_boxes.empty() && reader.Start()) {
     std::vector<cv::Rect> dealt[2];
     for (size_t k = 0; k < word_boxes.size(); ++k) dealt[k % 2].push_back(word_boxes[k]);
@@ -92,17 +292,22 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
     std::thread other;
     if (dealt[1].size() >= 4)
       other = std::thread([&] {
-        TextLineReader second(kRoomNumberAlphabet);
-        if (second.Start()) got[1] = second.ReadLines(e.gray, dealt[1], 48.0);
+        std::unique_ptr<TextLineReader> mine;
+        if (!second) mine = std::make_unique<TextLineReader>(kRoomNumberAlphabet);
+        TextLineReader& r2 = second ? *second : *mine;
+        r2.SetWhitelist(kRoomNumberAlphabet);
+        if (r2.Start()) got[1] = r2.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen);
       });
-    got[0] = reader.ReadLines(e.gray, dealt[0], 48.0);
+    got[0] = reader.ReadLines(e.gray, dealt[0], kLabelHeightPx, kSharpen);
     if (other.joinable()) other.join();
-    if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], 48.0);
+    if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen);
     for (size_t k = 0; k < word_boxes.size(); ++k) texts[k] = got[k % 2][k / 2];
   }
-  for (size_t k = 0; k < texts.size(); ++k) {
-    std::string t = texts[k];
+  for (auto& t : texts)
     t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), t.end());
+  const int fitted = FitToNumberingScheme(&texts);
+  for (size_t k = 0; k < texts.size(); ++k) {
+    const std::string& t = texts[k];
     if (LooksLikeRoomNumber(t)) {
       refs[words_of[k]] = t;
       ++read;
@@ -111,6 +316,7 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   if (report)
     report->Add(Code::kPlanOcrRead, Severity::kInfo, "ocr", "",
                 std::to_string(read) + " room numbers read" +
+                    (fitted ? " (" + std::to_string(fitted) + " fitted to the plan's numbering scheme)" : "") +
                     (too_small ? "; " + std::to_string(too_small) + " labels too small to read (< " + std::to_string(min_label_px) + " px)" : ""));
   return refs;
 }

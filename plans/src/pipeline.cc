@@ -7,11 +7,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/io.h"
 #include "indoorkit/plans/plan.h"
 #include "stages.h"
+#include "text_reader.h"
 
 namespace indoorkit {
 
@@ -37,6 +40,56 @@ const cv::Scalar kKindColour[] = {
     {160, 160, 160},  // shaft
     {200, 200, 200},  // unknown
 };
+
+// What was found, over the rectified plan: walls, what the stages added, the spaces by kind,
+// the signal colours, the fitted footprint, escape routes, doors, stairs, the marker.
+void DrawOverlay(const plans::Enhanced& en, const plans::FloorPlanPx& fp, const plans::Match& match,
+                 const std::vector<plans::EscapeRoutePx>& routes_px, std::vector<uchar>* png) {
+  cv::Mat3b ov = en.balanced.clone();
+  ov.setTo(cv::Scalar(60, 40, 20), fp.walls);
+  ov.setTo(cv::Scalar(255, 0, 255), fp.bridges | fp.cuts);  // what the stages added to the walls
+  cv::Mat3b fill = ov.clone();
+  for (const auto& sp : fp.spaces) {
+    std::vector<std::vector<cv::Point>> rings = sp.rings;
+    cv::fillPoly(fill, rings, kKindColour[int(sp.kind)]);
+  }
+  cv::addWeighted(ov, 0.55, fill, 0.45, 0, ov);
+  for (const auto& sp : fp.spaces) cv::polylines(ov, sp.rings, true, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  std::vector<std::vector<cv::Point>> cc;
+  cv::findContours(en.colour.clone(), cc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  cv::drawContours(ov, cc, -1, cv::Scalar(0, 140, 255), 2, cv::LINE_AA);
+  if (match.building) {
+    // The fitted footprint, drawn back onto the sheet.
+    std::vector<cv::Point> q;
+    for (const auto& v : match.footprint_local.outer) {
+      const cv::Point2d r = match.local_from_px.Unapply(v);
+      q.emplace_back(int(std::lround(r.x)), int(std::lround(r.y)));
+    }
+    cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, true, cv::Scalar(255, 200, 0), 4, cv::LINE_AA);
+  }
+  for (const auto& route : routes_px) {
+    std::vector<cv::Point> q;
+    for (const auto& p : route.line) q.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
+    cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, false, cv::Scalar(0, 160, 0), 3, cv::LINE_AA);
+    if (route.directed && q.size() >= 2)
+      cv::arrowedLine(ov, q[q.size() - 2], q.back(), cv::Scalar(0, 100, 0), 3, cv::LINE_AA, 0, 0.5);
+  }
+  for (const auto& d : fp.doors)
+    cv::circle(ov, d.centre, int(d.width_px / 2), d.exit ? cv::Scalar(0, 200, 0) : cv::Scalar(255, 0, 0), d.confidence < 0.5 ? 1 : 3,
+               cv::LINE_AA);  // (thin: a door inferred, none seen)
+  for (const auto& st : fp.stairs) {
+    cv::rectangle(ov, st.box, cv::Scalar(200, 0, 200), 3);
+    cv::putText(ov, std::to_string(st.steps), st.box.tl() + cv::Point(4, 30), cv::FONT_HERSHEY_SIMPLEX, 1.0, cv::Scalar(200, 0, 200), 2);
+  }
+  if (fp.you_are_here) {
+    cv::circle(ov, fp.you_are_here_px, 18, cv::Scalar(0, 0, 255), 4, cv::LINE_AA);
+    cv::arrowedLine(ov, fp.you_are_here_px, fp.you_are_here_px + cv::Point2d(0, -60), cv::Scalar(0, 0, 255), 4, cv::LINE_AA);
+  }
+  cv::Mat3b small;
+  const double f = std::min(1.0, 1800.0 / ov.cols);
+  cv::resize(ov, small, cv::Size(), f, f, cv::INTER_AREA);
+  cv::imencode(".png", small, *png);
+}
 
 }  // namespace
 
@@ -71,6 +124,9 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     }
   }
 
+  // Two Tesseract engines start beside the image stages (the scale bar's label, then the room
+  // numbers, two engines side by side).
+  plans::TextReaders readers(2, "0123456789");
   const cv::Mat3b photo = plans::DecodePhoto(bytes, name);
   lap("decode");
   plans::SheetResult sheet = plans::FindAndRectifySheet(photo, opt.sheet, rep);
@@ -87,7 +143,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // Georeference on the region's outline first: a matched footprint gives the plan its
   // scale, which the wall extraction then uses.
   plans::Match match;
-  const plans::ScaleBar bar = plans::FindScaleBar(en, region, rep);
+  const plans::ScaleBar bar = plans::FindScaleBar(en, region, rep, readers.Get(0));
   const double px_per_m_bar = bar.px_per_m;
   if (bar.px_per_m > 0 && bar.in_region) region = plans::FindPlanRegionWithout(en, bar, opt.extract);
   lap("scalebar");
@@ -176,9 +232,27 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     }
     lap("rescale");
   }
+  // The escape routes and the overlay are found and drawn beside the room numbers' reading
+  // and the spaces' outlines (the main thread waits for them before the routes go in).
+  std::vector<plans::EscapeRoutePx> routes_px;
+  std::exception_ptr overlay_error;
+  std::thread overlay([&] {
+    try {
+      routes_px = plans::ExtractEscapeRoutes(en, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate);
+      DrawOverlay(en, fp, match, routes_px, &res.overlay_png);
+    } catch (...) {
+      overlay_error = std::current_exception();
+    }
+  });
+  struct JoinOnExit {
+    std::thread& t;
+    ~JoinOnExit() {
+      if (t.joinable()) t.join();
+    }
+  } join_overlay{overlay};
   const std::vector<std::string> refs =
       plans::ReadRoomNumbers(en, region, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate,
-                             opt.extract.min_label_px, rep);
+                             opt.extract.min_label_px, rep, readers.Get(0), readers.Get(1));
   lap("ocr");
 
   Building& b = res.building;
@@ -312,7 +386,10 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     Orient(&out.polygon);
     s.spaces.push_back(std::move(out));
   }
-  const auto routes_px = plans::ExtractEscapeRoutes(en, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate);
+  lap("spaces");
+  if (overlay.joinable()) overlay.join();
+  if (overlay_error) std::rethrow_exception(overlay_error);
+  lap("overlay");
   for (const auto& route : routes_px) {
     EscapeRoute er;
     for (const auto& p : route.line) er.line.push_back(sim.Apply(p));
@@ -355,55 +432,6 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   const double s_height = s.height_m;
   b.storeys.push_back(std::move(s));
   lap("model");
-
-  // Overlay: what was found, over the rectified plan.
-  {
-    cv::Mat3b ov = en.balanced.clone();
-    ov.setTo(cv::Scalar(60, 40, 20), fp.walls);
-    ov.setTo(cv::Scalar(255, 0, 255), fp.bridges | fp.cuts);  // what the stages added to the walls
-    cv::Mat3b fill = ov.clone();
-    for (const auto& sp : fp.spaces) {
-      std::vector<std::vector<cv::Point>> rings = sp.rings;
-      cv::fillPoly(fill, rings, kKindColour[int(sp.kind)]);
-    }
-    cv::addWeighted(ov, 0.55, fill, 0.45, 0, ov);
-    for (const auto& sp : fp.spaces) cv::polylines(ov, sp.rings, true, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    std::vector<std::vector<cv::Point>> cc;
-    cv::findContours(en.colour.clone(), cc, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-    cv::drawContours(ov, cc, -1, cv::Scalar(0, 140, 255), 2, cv::LINE_AA);
-    if (match.building) {
-      // The fitted footprint, drawn back onto the sheet.
-      std::vector<cv::Point> q;
-      for (const auto& v : match.footprint_local.outer) {
-        const cv::Point2d r = sim.Unapply(v);
-        q.emplace_back(int(std::lround(r.x)), int(std::lround(r.y)));
-      }
-      cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, true, cv::Scalar(255, 200, 0), 4, cv::LINE_AA);
-    }
-    for (const auto& route : routes_px) {
-      std::vector<cv::Point> q;
-      for (const auto& p : route.line) q.emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
-      cv::polylines(ov, std::vector<std::vector<cv::Point>>{q}, false, cv::Scalar(0, 160, 0), 3, cv::LINE_AA);
-      if (route.directed && q.size() >= 2)
-        cv::arrowedLine(ov, q[q.size() - 2], q.back(), cv::Scalar(0, 100, 0), 3, cv::LINE_AA, 0, 0.5);
-    }
-    for (const auto& d : fp.doors)
-      cv::circle(ov, d.centre, int(d.width_px / 2), d.exit ? cv::Scalar(0, 200, 0) : cv::Scalar(255, 0, 0), d.confidence < 0.5 ? 1 : 3,
-                 cv::LINE_AA);  // (thin: a door inferred, none seen)
-    for (const auto& st : fp.stairs) {
-      cv::rectangle(ov, st.box, cv::Scalar(200, 0, 200), 3);
-      cv::putText(ov, std::to_string(st.steps), st.box.tl() + cv::Point(4, 30), cv::FONT_HERSHEY_SIMPLEX, 1.0, cv::Scalar(200, 0, 200), 2);
-    }
-    if (fp.you_are_here) {
-      cv::circle(ov, fp.you_are_here_px, 18, cv::Scalar(0, 0, 255), 4, cv::LINE_AA);
-      cv::arrowedLine(ov, fp.you_are_here_px, fp.you_are_here_px + cv::Point2d(0, -60), cv::Scalar(0, 0, 255), 4, cv::LINE_AA);
-    }
-    cv::Mat3b small;
-    const double f = std::min(1.0, 1800.0 / ov.cols);
-    cv::resize(ov, small, cv::Size(), f, f, cv::INTER_AREA);
-    cv::imencode(".png", small, res.overlay_png);
-  }
-  lap("overlay");
 
   json j;
   j["input"] = name;

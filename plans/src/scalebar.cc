@@ -12,6 +12,8 @@
 #include "stages.h"
 #include "text_reader.h"
 
+#include <memory>
+
 namespace indoorkit::plans {
 
 namespace {
@@ -48,7 +50,7 @@ double EdgeToEdge(const cv::Mat1b& gray, const cv::Rect& box) {
 
 }  // namespace
 
-ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
+ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report, TextLineReader* started) {
   ScaleBar result;
   cv::Mat1b outside;
   cv::dilate(pr.region, outside, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 15)));
@@ -140,8 +142,14 @@ ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report) {
     return double(a.box.width) / a.box.height > double(b.box.width) / b.box.height;
   });
   if (bars.size() > 8) bars.resize(8);
-  TextLineReader reader("0123456789m ");
-  if (!reader.Start()) return result;
+  static const char* const kScaleAlphabet = "0123456789m ";
+  std::unique_ptr<TextLineReader> own;
+  if (!started) {
+    own = std::make_unique<TextLineReader>(kScaleAlphabet);
+    if (!own->Start()) return result;
+  }
+  TextLineReader& reader = started ? *started : *own;
+  reader.SetWhitelist(kScaleAlphabet);
   // The largest number followed by "m" is the bar's length.
   auto metres_in = [](const std::string& t) {
     double metres = 0;

@@ -13,6 +13,8 @@
 
 namespace indoorkit::plans {
 
+class TextLineReader;
+
 /// Decodes a photo; refuses non-images, truncated files and absurd sizes before allocating.
 cv::Mat3b DecodePhoto(const std::vector<uint8_t>& bytes, const std::string& name);
 
@@ -125,7 +127,8 @@ struct ScaleBar {
 };
 /// Finds the scale bar outside the drawing, or inside the region when it stands on its own
 /// there (no other ink on its line beyond its ends).
-ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& region, Report* report);
+/// `reader`: an engine already started (its whitelist is set here); nullptr: one of its own.
+ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& region, Report* report, TextLineReader* reader = nullptr);
 /// The plan region found again with the bar and its labels left out (a bar drawn within a
 /// metre or so of the building is closed into the region and would bulge its outline).
 PlanRegion FindPlanRegionWithout(const Enhanced& e, const ScaleBar& bar, const ExtractOptions& opt);
@@ -140,8 +143,19 @@ NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& region);
 
 /// Room numbers read with Tesseract, one per space ("" where none was read); labels lower
 /// than min_label_px are counted as too small, not read.
+/// `first`, `second`: engines already started (nullptr: its own); the labels are dealt to both.
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& region, const FloorPlanPx& fp,
-                                         double px_per_m, int min_label_px, Report* report);
+                                         double px_per_m, int min_label_px, Report* report,
+                                         TextLineReader* first = nullptr, TextLineReader* second = nullptr);
+
+/// Room numbers read on one plan, fitted to the plan's numbering scheme: the shape (letters,
+/// digits, separators) most reads share. A read of another shape whose odd characters are
+/// Tesseract's usual confusions (O for 0, 8 for B, ...; a letter only one the plan uses
+/// there), that lost a separator, or lost a leading field every other read shares, takes the
+/// scheme's shape; the leading digits before the first separator (storey, building part)
+/// that nearly all reads agree on are set on the few that differ. Returns the number of
+/// reads changed.
+int FitToNumberingScheme(std::vector<std::string>* reads);
 
 /// local = scale * R(angle) * (x, -y) + t  (sheet pixels, y down, to local metres)
 struct Similarity {

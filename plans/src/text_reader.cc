@@ -4,6 +4,7 @@
 #include <tesseract/resultiterator.h>
 
 #include <opencv2/imgproc.hpp>
+#include <omp.h>
 
 #include <algorithm>
 #include <cctype>
@@ -17,19 +18,35 @@ namespace indoorkit::plans {
 namespace {
 // Tesseract's start-up sets process-wide parameters: one start-up at a time. Started engines
 // are independent (Tesseract 4 and later) and may run side by side.
+// Tesseract's LSTM runs its gates in OpenMP regions of a fixed team size. A team per call on
+// two cores, beside a second engine, cost ~30 ms a label against ~5 ms with none: each reader's
+// thread makes every region inactive (no active levels; num_threads would not do, the regions
+// name their team size). OMP_THREAD_LIMIT does the same only when set before the program
+// starts: setting it at the first start-up, as was done, came too late.
+void NoOpenMpTeam() { omp_set_max_active_levels(0); }
+
 std::mutex& StartMutex() {
   static std::mutex mu;
   return mu;
 }
 
 // The box of `gray` scaled so that it is about `target_height_px` high (at most 6x, never
-// down); empty when the box lies off the image.
-cv::Mat1b ScaledCrop(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px) {
+// down); empty when the box lies off the image. With `sharpen` > 0 the crop is first
+// sharpened at its own resolution by an unsharp mask of 1 px (amount `sharpen`).
+cv::Mat1b ScaledCrop(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px, double sharpen = 0) {
   const cv::Rect r = box & cv::Rect(0, 0, gray.cols, gray.rows);
   cv::Mat1b crop;
   if (r.area() <= 0) return crop;
+  cv::Mat1b src = gray(r);
+  if (sharpen > 0) {
+    cv::Mat1f f, blurred;
+    src.convertTo(f, CV_32F);
+    cv::GaussianBlur(f, blurred, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
+    cv::Mat1f out = f * (1 + sharpen) - blurred * sharpen;
+    out.convertTo(src, CV_8U);  // saturates
+  }
   const double f = std::clamp(target_height_px / r.height, 1.0, 6.0);
-  cv::resize(gray(r), crop, cv::Size(), f, f, cv::INTER_CUBIC);
+  cv::resize(src, crop, cv::Size(), f, f, cv::INTER_CUBIC);
   return crop;
 }
 
@@ -50,8 +67,7 @@ TextLineReader::~TextLineReader() {
 bool TextLineReader::Start() {
   if (started_ || failed_) return started_;
   const std::lock_guard<std::mutex> lock(StartMutex());
-  // Single-threaded LSTM: results do not depend on timing.
-  ::setenv("OMP_THREAD_LIMIT", "1", 0);
+  NoOpenMpTeam();
   api_ = std::make_unique<tesseract::TessBaseAPI>();
   // Room numbers and scale labels are no English words: without the dictionaries the engine
   // neither loads them nor searches them for every line.
@@ -69,8 +85,32 @@ bool TextLineReader::Start() {
   return true;
 }
 
+void TextLineReader::SetWhitelist(const std::string& whitelist) {
+  whitelist_ = whitelist;
+  if (started_) api_->SetVariable("tessedit_char_whitelist", whitelist_.c_str());
+}
+
+TextReaders::TextReaders(int count, const std::string& whitelist) : ok_(size_t(count), 0) {
+  for (int i = 0; i < count; ++i) {
+    readers_.push_back(std::make_unique<TextLineReader>(whitelist));
+    starting_.emplace_back([this, i] { ok_[size_t(i)] = readers_[size_t(i)]->Start(); });
+  }
+}
+
+TextReaders::~TextReaders() {
+  for (auto& t : starting_)
+    if (t.joinable()) t.join();
+}
+
+TextLineReader* TextReaders::Get(int i) {
+  if (i < 0 || size_t(i) >= readers_.size()) return nullptr;
+  if (starting_[size_t(i)].joinable()) starting_[size_t(i)].join();
+  return ok_[size_t(i)] ? readers_[size_t(i)].get() : nullptr;
+}
+
 std::string TextLineReader::Read(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px) {
   if (!started_) return {};
+  NoOpenMpTeam();
   cv::Mat1b crop = ScaledCrop(gray, box, target_height_px);
   if (crop.empty()) return {};
   // Tesseract binarizes blurred glyphs better than a global threshold would.
@@ -81,16 +121,17 @@ std::string TextLineReader::Read(const cv::Mat1b& gray, const cv::Rect& box, dou
 }
 
 std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes,
-                                                  double target_height_px) {
+                                                  double target_height_px, double sharpen) {
   std::vector<std::string> out(boxes.size());
   if (!started_ || boxes.empty()) return out;
+  NoOpenMpTeam();
   constexpr int kMargin = 12;
   const int gap = int(std::lround(0.75 * target_height_px));
   std::vector<cv::Mat1b> crops(boxes.size());
   std::vector<int> top(boxes.size(), -1);
   int width = 0, height = kMargin;
   for (size_t i = 0; i < boxes.size(); ++i) {
-    crops[i] = ScaledCrop(gray, boxes[i], target_height_px);
+    crops[i] = ScaledCrop(gray, boxes[i], target_height_px, sharpen);
     if (crops[i].empty()) continue;
     top[i] = height;
     height += crops[i].rows + gap;

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace tesseract {
@@ -21,19 +22,40 @@ class TextLineReader {
   ~TextLineReader();
   /// False if Tesseract or its English data is missing.
   bool Start();
+  /// The characters read from now on.
+  void SetWhitelist(const std::string& whitelist);
   /// The text of `box` in `gray`, scaled so that the box is about `target_height_px` high,
   /// with white space removed. Start() must have succeeded.
   std::string Read(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px);
   /// The text of each box, read in one pass: the boxes, each scaled as Read does, are stacked
   /// one per line on one page (Tesseract's cost is mostly per call: 60 labels took 1 s read
-  /// one by one). Lines are told apart by where they lie on the page.
+  /// one by one). Lines are told apart by where they lie on the page. `sharpen` > 0: each box
+  /// is first sharpened by an unsharp mask of 1 px with that amount (small blurred glyphs).
   std::vector<std::string> ReadLines(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes,
-                                     double target_height_px);
+                                     double target_height_px, double sharpen = 0);
 
  private:
   std::string whitelist_;
   std::unique_ptr<tesseract::TessBaseAPI> api_;
   bool started_ = false, failed_ = false;
+};
+
+/// Engines started in the background, each in a thread of its own, as soon as the pipeline
+/// begins: a start-up costs ~95 ms, and the first text is read only after the plan region is
+/// found. Get(i) waits for engine i's start-up; it is then the caller's (one thread at a time).
+class TextReaders {
+ public:
+  TextReaders(int count, const std::string& whitelist);
+  ~TextReaders();
+  TextReaders(const TextReaders&) = delete;
+  TextReaders& operator=(const TextReaders&) = delete;
+  /// Engine i, started; nullptr when Tesseract or its data is missing.
+  TextLineReader* Get(int i);
+
+ private:
+  std::vector<std::unique_ptr<TextLineReader>> readers_;
+  std::vector<std::thread> starting_;
+  std::vector<char> ok_;
 };
 
 }  // namespace indoorkit::plans

@@ -167,6 +167,55 @@ TEST(PlanStages, RoomNumbersAreReadIntoTheirRooms) {
   EXPECT_EQ(sorted, (std::vector<std::string>{"2.041", "E17"}));
 }
 
+TEST(PlanStages, ALabelRunningIntoTheWallImageIsReadWhole) {
+  // A label joined to a door's arc is taken into the wall image in part: the word found in
+  // the free ink ends there, its box is run on along its rows over the ink (the label split
+  // and the walls are not redone here: the extracted walls are given the label's right half).
+  cv::Mat3b img(800, 1200, cv::Vec3b(255, 255, 255));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 600), k, 16);
+  cv::line(img, cv::Point(600, 100), cv::Point(600, 700), k, 8);
+  cv::putText(img, "2.041", cv::Point(250, 420), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
+  cv::putText(img, "E17", cv::Point(780, 420), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  Report r;
+  plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
+  ASSERT_EQ(fp.spaces.size(), 2u);
+  const cv::Rect tail(345, 360, 120, 70);  // "41" of "2.041" (it spans x 250-440)
+  fp.walls(tail) |= en.dark(tail);
+  const auto refs = plans::ReadRoomNumbers(en, region, fp, 40.0, opt.min_label_px, &r);
+  std::vector<std::string> sorted = refs;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, (std::vector<std::string>{"2.041", "E17"}));
+}
+
+TEST(PlanStages, RoomNumbersAreFittedToThePlansNumberingScheme) {
+  // Wings A to D: a B read as 8 or 6, a dash lost, an O for a 0; a fragment of another shape
+  // and an empty read stay; the wing letters are no misreads of one another.
+  std::vector<std::string> wings = {"A-201", "A-202", "B-203", "C-204", "D-205", "8-206",
+                                    "6-207", "A208",  "A-2",   "",      "B-2O9", "C-210"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&wings), 4);
+  EXPECT_EQ(wings, (std::vector<std::string>{"A-201", "A-202", "B-203", "C-204", "D-205", "B-206", "B-207",
+                                             "A-208", "A-2", "", "B-209", "C-210"}));
+  // The storey's digit every read shares: a 4 and a 5 where eight reads have 3.
+  std::vector<std::string> dotted = {"3.001", "3.003", "3.004", "4.005", "3.006", "3.007",
+                                     "3.009", "3.010", "5.011", "3.012"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&dotted), 2);
+  EXPECT_EQ(dotted[3], "3.005");
+  EXPECT_EQ(dotted[8], "3.011");
+  // A leading letter all share, lost in one read; one misread as another letter.
+  std::vector<std::string> letter = {"E01", "E02", "E03", "04", "E05", "E06", "E07", "E08", "E09", "E10", "L11"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&letter), 2);
+  EXPECT_EQ(letter[3], "E04");
+  EXPECT_EQ(letter[10], "E11");
+  // No scheme most reads share: nothing changes.
+  std::vector<std::string> mixed = {"A-1", "2.04", "E17", "8-206"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&mixed), 0);
+  EXPECT_EQ(mixed[3], "8-206");
+}
+
 // A compass rose as plans draw it: a ring, a kite needle (north half filled), an N beyond the
 // north tip that touches the ring.
 void DrawCompass(cv::Mat3b& img, cv::Point2d c, double north_deg, bool letter = true) {
@@ -1321,6 +1370,7 @@ TEST(PlanStages, TheScaleBarIsWeighedWithTheFootprintFit) {
 EvalResult ScoreAgainstItsStorey(const samples::World& w, const PlanResult& r) {
   EvalOptions eo;
   eo.predicted_storeys_only = true;
+  eo.refs_shown = w.refs_shown;
   return Evaluate(w.building, r.building, eo);
 }
 
@@ -1493,6 +1543,17 @@ TEST(PlanPipeline, SpecksUnderTheSignsDoNotCutTheCorridors) {
   const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
   EXPECT_GT(e.spaces.precision, 0.76);
   EXPECT_GT(e.spaces.recall, 0.9);
+}
+
+TEST(PlanPipeline, SmallBlurredRoomNumbersAreRead) {
+  // Seed 14 (fr): its 69 room numbers are printed 8-10 px high and blurred by the photo.
+  // Read as they are, 0.28 of them came out right (an E dropped, 1 for I); sharpened before
+  // scaling, fitted to the plan's scheme, 0.90.
+  Report report;
+  const GeneratedRun g = RunOnSeed(14, &report);
+  const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
+  ASSERT_GT(e.spaces.true_with_shown_ref, 60);
+  EXPECT_GT(e.spaces.shown_ref_accuracy, 0.8);
 }
 
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {

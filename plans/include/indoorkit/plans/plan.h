@@ -42,7 +42,7 @@ struct ExtractOptions {
   double max_bridge_gap_m = 1.75;      ///< door gaps, symbols over walls (headroom for scale error)
   double min_space_area_m2 = 1.2;
   double corridor_elongation = 4.5;    ///< area / width^2 above which a space is a corridor
-  int min_label_px = 12;               ///< room labels lower than this (rectified px) are not read (~12 ms each)
+  int min_label_px = 8;                ///< room labels lower than this (rectified px) are not read (~5 ms a label)
   bool split_at_labels = true;         ///< a region holding several room labels is cut between them
   bool labels_out_of_walls = true;     ///< room labels whose blurred glyphs touch the walls are no walls
   /// A region whose parts (each wider than a door) meet through a neck in a wall narrower than
