@@ -844,6 +844,33 @@ std::vector<cv::Rect> JoinedWords(const cv::Mat1b& glyphs, int join) {
   return boxes;
 }
 
+std::vector<cv::Rect> GlyphWords(const cv::Mat1b& glyphs, double px_per_m, size_t min_glyphs, int* join_out) {
+  // Glyph height: the median of the glyph-sized pieces; words join glyphs closer than half of it.
+  std::vector<int> heights;
+  {
+    cv::Mat1i gl, gs;
+    cv::Mat gc;
+    const int gn = cv::connectedComponentsWithStats(glyphs, gl, gs, gc, 8, CV_32S);
+    for (int k = 1; k < gn; ++k)
+      if (gs(k, cv::CC_STAT_HEIGHT) >= 3 && gs(k, cv::CC_STAT_AREA) >= 4 && gs(k, cv::CC_STAT_HEIGHT) <= 1.5 * px_per_m)
+        heights.push_back(gs(k, cv::CC_STAT_HEIGHT));
+  }
+  std::vector<cv::Rect> words;
+  if (heights.empty() || heights.size() < min_glyphs) return words;
+  std::nth_element(heights.begin(), heights.begin() + long(heights.size() / 2), heights.end());
+  const int glyph_h = heights[heights.size() / 2];
+  const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
+  if (join_out) *join_out = join;
+  for (cv::Rect r : JoinedWords(glyphs, join)) {
+    r.x += join, r.width -= 2 * join;  // the glyphs' own extent
+    if (r.width <= 0 || r.height < 3 || r.height > 3 * glyph_h || r.width < 1.2 * r.height) continue;
+    const double fill = double(cv::countNonZero(glyphs(r))) / r.area();
+    if (fill < 0.15 || fill > 0.9) continue;  // not sparse specks, not a solid bar
+    words.push_back(r);
+  }
+  return words;
+}
+
 namespace {
 // Room labels as seeds. A room's number is printed in its middle, one label a room; a free
 // region holding two labels side by side is two rooms whose partition is not drawn or too
@@ -868,28 +895,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
     const cv::Rect pad = Padded(b - roi.tl(), 4, glyphs.size());
     if (pad.area() > 0) glyphs(pad).setTo(0);
   }
-  // Glyph height: the median of the glyph-sized pieces; words join glyphs closer than half of it.
-  std::vector<int> heights;
-  {
-    cv::Mat1i gl, gs;
-    cv::Mat gc;
-    const int gn = cv::connectedComponentsWithStats(glyphs, gl, gs, gc, 8, CV_32S);
-    for (int k = 1; k < gn; ++k)
-      if (gs(k, cv::CC_STAT_HEIGHT) >= 3 && gs(k, cv::CC_STAT_AREA) >= 4 && gs(k, cv::CC_STAT_HEIGHT) <= 1.5 * s)
-        heights.push_back(gs(k, cv::CC_STAT_HEIGHT));
-  }
-  if (heights.size() < 4) return cuts_all;
-  std::nth_element(heights.begin(), heights.begin() + long(heights.size() / 2), heights.end());
-  const int glyph_h = heights[heights.size() / 2];
-  const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
-  std::vector<cv::Rect> words;
-  for (cv::Rect r : JoinedWords(glyphs, join)) {
-    r.x += join, r.width -= 2 * join;  // the glyphs' own extent
-    if (r.width <= 0 || r.height < 3 || r.height > 3 * glyph_h || r.width < 1.2 * r.height) continue;
-    const double fill = double(cv::countNonZero(glyphs(r))) / r.area();
-    if (fill < 0.15 || fill > 0.9) continue;  // not sparse specks, not a solid bar
-    words.push_back(r);
-  }
+  const std::vector<cv::Rect> words = GlyphWords(glyphs, s, 4);
   if (words.size() < 2) return cuts_all;
   // Numbers are the tallest class: words at least 0.7 of the 80th percentile height.
   std::vector<int> wh;

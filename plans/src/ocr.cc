@@ -190,40 +190,23 @@ std::vector<cv::Rect> RoomNumberBoxes(const cv::Mat1b& glyphs_all, const cv::Mat
   for (size_t i = 0; i < fp.spaces.size(); ++i)
     if (fp.spaces[i].kind == SpaceKind::kRoom)
       cv::fillPoly(owner, std::vector<std::vector<cv::Point>>{fp.spaces[i].rings[0]}, int(i), cv::LINE_8, 0, -roi.tl());
-  std::vector<int> heights;
-  {
-    cv::Mat1i gl, gs;
-    cv::Mat gc;
-    const int gn = cv::connectedComponentsWithStats(glyphs, gl, gs, gc, 8, CV_32S);
-    for (int k = 1; k < gn; ++k)
-      if (gs(k, cv::CC_STAT_HEIGHT) >= 3 && gs(k, cv::CC_STAT_AREA) >= 4 && gs(k, cv::CC_STAT_HEIGHT) <= 1.5 * px_per_m)
-        heights.push_back(gs(k, cv::CC_STAT_HEIGHT));
-  }
-  if (heights.empty()) return out;
-  std::nth_element(heights.begin(), heights.begin() + long(heights.size() / 2), heights.end());
-  const int glyph_h = heights[heights.size() / 2];
-  const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
   struct Word {
     cv::Rect box;
     int room;
   };
   std::vector<Word> words;
-  for (cv::Rect r : JoinedWords(glyphs, join)) {
-    r.x += join, r.width -= 2 * join;
-    r &= cv::Rect(0, 0, glyphs.cols, glyphs.rows);
-    if (r.width <= 0 || r.height < 3 || r.height > 3 * glyph_h || r.width < 1.2 * r.height) continue;
-    const double fill = double(cv::countNonZero(glyphs(r))) / r.area();
-    if (fill < 0.15 || fill > 0.9) continue;
+  int join = 2;
+  for (const cv::Rect& r : GlyphWords(glyphs, px_per_m, 1, &join)) {
     // The room most of the word's ink lies in.
     std::map<int, int> votes;
-    int ink = 0;
+    int inked = 0;
     for (int y = r.y; y < r.br().y; ++y)
       for (int x = r.x; x < r.br().x; ++x)
-        if (glyphs(y, x)) ++ink, ++votes[owner(y, x)];
+        if (glyphs(y, x)) ++inked, ++votes[owner(y, x)];
     int room = -1, most = 0;
     for (const auto& [k, n] : votes)
       if (n > most) most = n, room = k;
-    if (room < 0 || 2 * most < ink) continue;
+    if (room < 0 || 2 * most < inked) continue;
     words.push_back({r + roi.tl(), room});
   }
   if (words.empty()) return out;

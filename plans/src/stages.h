@@ -98,6 +98,13 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt);
 /// each word's box as the joining leaves it (widened by `join` either side).
 std::vector<cv::Rect> JoinedWords(const cv::Mat1b& glyphs, int join);
 
+/// Words of solid glyphs (room labels): the glyph-sized pieces of `glyphs` (3 px high or more,
+/// 4 px, at most 1.5 m) give the median glyph height; glyphs joined across half of it; each
+/// word's own extent, at least 1.2 times as wide as tall, at most three glyphs high, filling
+/// 15-90 % of its box (neither sparse specks nor a solid bar: no door's arc or sign). None
+/// when there are fewer than `min_glyphs` glyph pieces. `join_out`: the joining distance used.
+std::vector<cv::Rect> GlyphWords(const cv::Mat1b& glyphs, double px_per_m, size_t min_glyphs = 1, int* join_out = nullptr);
+
 /// The edge of the pixel set a pixel contour bounds. A contour (findContours, a ring of
 /// FloorPlanPx::SpacePx) runs through the centres of its region's border pixels; the region's
 /// own edge lies half a pixel further out. Every edge of the ring is moved `d` px away from

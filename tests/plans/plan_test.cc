@@ -148,15 +148,20 @@ TEST(PlanStages, BridgingClosesADoorGap) {
   EXPECT_EQ(open.spaces.size(), 1u);
 }
 
-TEST(PlanStages, RoomNumbersAreReadIntoTheirRooms) {
+// Two rooms side by side at 40 px/m, "2.041" in the left one (x 250-440), "E17" in the right.
+cv::Mat3b TwoLabelledRooms() {
   cv::Mat3b img(800, 1200, cv::Vec3b(255, 255, 255));
   const cv::Scalar k(0, 0, 0);
   cv::rectangle(img, cv::Rect(100, 100, 1000, 600), k, 16);
   cv::line(img, cv::Point(600, 100), cv::Point(600, 700), k, 8);
   cv::putText(img, "2.041", cv::Point(250, 420), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
   cv::putText(img, "E17", cv::Point(780, 420), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
+  return img;
+}
+
+TEST(PlanStages, RoomNumbersAreReadIntoTheirRooms) {
   ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::Enhanced en = plans::Enhance(TwoLabelledRooms(), opt);
   const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
   Report r;
   const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
@@ -171,14 +176,8 @@ TEST(PlanStages, ALabelRunningIntoTheWallImageIsReadWhole) {
   // A label joined to a door's arc is taken into the wall image in part: the word found in
   // the free ink ends there, its box is run on along its rows over the ink (the label split
   // and the walls are not redone here: the extracted walls are given the label's right half).
-  cv::Mat3b img(800, 1200, cv::Vec3b(255, 255, 255));
-  const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(100, 100, 1000, 600), k, 16);
-  cv::line(img, cv::Point(600, 100), cv::Point(600, 700), k, 8);
-  cv::putText(img, "2.041", cv::Point(250, 420), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
-  cv::putText(img, "E17", cv::Point(780, 420), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
   ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::Enhanced en = plans::Enhance(TwoLabelledRooms(), opt);
   const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
   Report r;
   plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
@@ -1412,6 +1411,13 @@ GeneratedRun RunOnSeed(uint64_t seed, Report* report) {
   return g;
 }
 
+// The same, scored against the world's plan storey.
+EvalResult RunAndScore(uint64_t seed) {
+  Report report;
+  const GeneratedRun g = RunOnSeed(seed, &report);
+  return ScoreAgainstItsStorey(g.world, g.result);
+}
+
 // A stair room (4.5 x 4 m) at one end of a 16 x 6 m building drawn at 18 px/m: two flights of
 // 9 steps side by side (10 tread lines each, 0.28 m apart, 2 px), each with a walking line
 // in 1 px, a red sign over two treads; its door to the corridor `door_m` wide. Blurred as a
@@ -1538,9 +1544,7 @@ TEST(PlanPipeline, SpecksUnderTheSignsDoNotCutTheCorridors) {
   // into pieces (precision 0.77 before they were left alone, 0.88 after; with the scales
   // refined after the footprint match, 0.71 without the rule, 0.81 with it: one true room's
   // best piece dropped under IoU 0.5 while the mean IoU rose 0.76 -> 0.80).
-  Report report;
-  const GeneratedRun g = RunOnSeed(32, &report);
-  const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
+  const EvalResult e = RunAndScore(32);
   EXPECT_GT(e.spaces.precision, 0.76);
   EXPECT_GT(e.spaces.recall, 0.9);
 }
@@ -1549,9 +1553,7 @@ TEST(PlanPipeline, SmallBlurredRoomNumbersAreRead) {
   // Seed 14 (fr): its 69 room numbers are printed 8-10 px high and blurred by the photo.
   // Read as they are, 0.28 of them came out right (an E dropped, 1 for I); sharpened before
   // scaling, fitted to the plan's scheme, 0.90.
-  Report report;
-  const GeneratedRun g = RunOnSeed(14, &report);
-  const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
+  const EvalResult e = RunAndScore(14);
   ASSERT_GT(e.spaces.true_with_shown_ref, 60);
   EXPECT_GT(e.spaces.shown_ref_accuracy, 0.8);
 }
