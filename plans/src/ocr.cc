@@ -35,6 +35,15 @@ std::string Shape(const std::string& s) {
   return out;
 }
 
+// The shape a read votes for as its plan's scheme: an O beside a digit is taken for the zero
+// it nearly always is ("EO1" votes for "A99").
+std::string VoteShape(const std::string& s) {
+  std::string out = Shape(s);
+  for (size_t i = 0; i < s.size(); ++i)
+    if (s[i] == 'O' && ((i > 0 && out[i - 1] == '9') || (i + 1 < s.size() && out[i + 1] == '9'))) out[i] = '9';
+  return out;
+}
+
 // The digit Tesseract takes a blurred letter for, and the letters it takes a digit for.
 char DigitFor(char letter) {
   switch (letter) {
@@ -65,17 +74,28 @@ const char* LettersFor(char digit) {
 
 }  // namespace
 
-int FitToNumberingScheme(std::vector<std::string>* reads) {
-  // The scheme: the shape most reads have (at least 3, at least half of the room numbers).
+int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_out) {
+  // The scheme: the shape most reads have (at least 3, at least 30 % of the room numbers). A
+  // read that lost a leading field (Tesseract drops a blurred leading letter: "04" for "E04")
+  // votes for the longer shape too where that has three reads of its own (seed 2: 15 reads of
+  // "99", 14 of "A99").
   std::map<std::string, int> shapes;
   int valid = 0;
   for (const auto& r : *reads)
-    if (LooksLikeRoomNumber(r)) ++valid, ++shapes[Shape(r)];
+    if (LooksLikeRoomNumber(r)) ++valid, ++shapes[VoteShape(r)];
+  std::map<std::string, int> votes = shapes;
+  for (const auto& [longer, n_longer] : shapes)
+    for (const auto& [shorter, n] : shapes)
+      if (n_longer >= 3 && longer.size() > shorter.size() && longer.size() <= shorter.size() + 2 &&
+          longer.compare(longer.size() - shorter.size(), shorter.size(), shorter) == 0)
+        votes[longer] += n;
   std::string scheme;
   int most = 0;
-  for (const auto& [sh, n] : shapes)
+  for (const auto& [sh, n] : votes)
     if (n > most) most = n, scheme = sh;
-  if (most < 3 || 2 * most < valid) return 0;
+  const int exact = shapes[scheme];  // the reads of the scheme's own shape
+  if (exact < 3 || 10 * most < 3 * valid) return 0;
+  if (scheme_out) *scheme_out = scheme;
   const size_t len = scheme.size();
   // What the reads of that shape have at each position.
   std::vector<std::map<char, int>> seen(len);
@@ -84,7 +104,7 @@ int FitToNumberingScheme(std::vector<std::string>* reads) {
       for (size_t i = 0; i < len; ++i) ++seen[i][r[i]];
   auto constant = [&](size_t i, double share) -> char {  // the character nearly all have there
     for (const auto& [c, n] : seen[i])
-      if (n >= share * most) return c;
+      if (n >= share * exact) return c;
     return 0;
   };
   // A read of the scheme's length whose characters of the wrong kind are the usual confusions.
@@ -136,7 +156,7 @@ int FitToNumberingScheme(std::vector<std::string>* reads) {
   // none has nine reads in ten.)
   size_t lead = scheme.find_first_of(".-");
   if (lead == std::string::npos) lead = scheme.find('9');
-  if (most >= 5)
+  if (exact >= 5)
     for (size_t i = 0; i < lead && i < len; ++i) {
       const char c = constant(i, scheme[i] == '9' ? 0.8 : 0.9);
       if (!c) continue;
@@ -290,18 +310,33 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   }
   for (auto& t : texts)
     t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), t.end());
-  const int fitted = FitToNumberingScheme(&texts);
+  std::string scheme;
+  const int fitted = FitToNumberingScheme(&texts, &scheme);
+  // A read the plan's numbering scheme does not bear out is left out: a wrong room number is
+  // worse than none. On 21 tuning worlds (860 printed numbers) the 10 reads of another shape
+  // than their plan's scheme were all wrong, and where a plan's reads share no scheme (its
+  // labels blurred past legibility) 64 of 78 were. A plan with fewer than three numbers read
+  // keeps them: too few to tell.
+  const int valid = int(std::count_if(texts.begin(), texts.end(), LooksLikeRoomNumber));
+  int off_scheme = 0;
   for (size_t k = 0; k < texts.size(); ++k) {
     const std::string& t = texts[k];
-    if (LooksLikeRoomNumber(t)) {
-      refs[words_of[k]] = t;
-      ++read;
+    if (!LooksLikeRoomNumber(t)) continue;
+    if (scheme.empty() ? valid >= 3 : Shape(t) != scheme) {
+      ++off_scheme;
+      continue;
     }
+    refs[words_of[k]] = t;
+    ++read;
   }
   if (report)
     report->Add(Code::kPlanOcrRead, Severity::kInfo, "ocr", "",
                 std::to_string(read) + " room numbers read" +
                     (fitted ? " (" + std::to_string(fitted) + " fitted to the plan's numbering scheme)" : "") +
+                    (off_scheme ? "; " + std::to_string(off_scheme) +
+                                      (scheme.empty() ? " reads left out: they share no numbering scheme"
+                                                      : " reads left out: not of the plan's numbering scheme " + scheme)
+                                : "") +
                     (too_small ? "; " + std::to_string(too_small) + " labels too small to read (< " + std::to_string(min_label_px) + " px)" : ""));
   return refs;
 }

@@ -149,7 +149,9 @@ struct NorthArrow {
 NorthArrow FindNorthArrow(const Enhanced& e, const PlanRegion& region);
 
 /// Room numbers read with Tesseract, one per space ("" where none was read); labels lower
-/// than min_label_px are counted as too small, not read.
+/// than min_label_px are counted as too small, not read. Reads not of the plan's numbering
+/// scheme (FitToNumberingScheme), or of a plan whose three or more reads share none, are left
+/// out and counted in the finding.
 /// `first`, `second`: engines already started (nullptr: its own); the labels are dealt to both.
 std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& region, const FloorPlanPx& fp,
                                          double px_per_m, int min_label_px, Report* report,
@@ -162,7 +164,8 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& re
 /// scheme's shape; the leading digits before the first separator (storey, building part)
 /// that nearly all reads agree on are set on the few that differ. Returns the number of
 /// reads changed.
-int FitToNumberingScheme(std::vector<std::string>* reads);
+/// `scheme_out`: the scheme's shape ("A-999"), left as it is when there is none.
+int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_out = nullptr);
 
 /// local = scale * R(angle) * (x, -y) + t  (sheet pixels, y down, to local metres)
 struct Similarity {

@@ -172,6 +172,32 @@ TEST(PlanStages, RoomNumbersAreReadIntoTheirRooms) {
   EXPECT_EQ(sorted, (std::vector<std::string>{"2.041", "E17"}));
 }
 
+TEST(PlanStages, ARoomNumberNotOfThePlansSchemeIsLeftOut) {
+  // Four rooms: three numbered E01-E03, the fourth "2.041" (a misread, as far as the plan's
+  // scheme can tell): it is left out, and said so.
+  cv::Mat3b img(700, 1700, cv::Vec3b(255, 255, 255));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1600 - 100, 500), k, 16);
+  const std::vector<std::string> labels = {"E01", "E02", "E03", "2.041"};
+  for (int i = 0; i < 4; ++i) {
+    if (i > 0) cv::line(img, cv::Point(100 + 375 * i, 100), cv::Point(100 + 375 * i, 600), k, 8);
+    cv::putText(img, labels[size_t(i)], cv::Point(160 + 375 * i, 380), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
+  }
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
+  ASSERT_EQ(fp.spaces.size(), 4u);
+  std::vector<std::string> refs = plans::ReadRoomNumbers(en, region, fp, 40.0, opt.min_label_px, &r);
+  std::sort(refs.begin(), refs.end());
+  EXPECT_EQ(refs, (std::vector<std::string>{"", "E01", "E02", "E03"}));
+  bool said = false;
+  for (const auto& f : r.findings())
+    said = said || (f.code == Code::kPlanOcrRead && f.message.find("1 reads left out: not of the plan's numbering scheme A99") != std::string::npos);
+  EXPECT_TRUE(said);
+}
+
 TEST(PlanStages, ALabelRunningIntoTheWallImageIsReadWhole) {
   // A label joined to a door's arc is taken into the wall image in part: the word found in
   // the free ink ends there, its box is run on along its rows over the ink (the label split
@@ -209,6 +235,13 @@ TEST(PlanStages, RoomNumbersAreFittedToThePlansNumberingScheme) {
   EXPECT_EQ(plans::FitToNumberingScheme(&letter), 2);
   EXPECT_EQ(letter[3], "E04");
   EXPECT_EQ(letter[10], "E11");
+  // The leading letter lost on most reads: the shorter reads vote for the longer shape, which
+  // has three reads of its own; the lost letter is put back.
+  std::vector<std::string> lost = {"E01", "02", "E03", "04", "E05", "06", "07"};
+  std::string scheme;
+  EXPECT_EQ(plans::FitToNumberingScheme(&lost, &scheme), 4);
+  EXPECT_EQ(scheme, "A99");
+  EXPECT_EQ(lost, (std::vector<std::string>{"E01", "E02", "E03", "E04", "E05", "E06", "E07"}));
   // No scheme most reads share: nothing changes.
   std::vector<std::string> mixed = {"A-1", "2.04", "E17", "8-206"};
   EXPECT_EQ(plans::FitToNumberingScheme(&mixed), 0);
