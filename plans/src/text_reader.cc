@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -16,8 +15,6 @@
 namespace indoorkit::plans {
 
 namespace {
-// Tesseract's start-up sets process-wide parameters: one start-up at a time. Started engines
-// are independent (Tesseract 4 and later) and may run side by side.
 // Tesseract's LSTM runs its gates in OpenMP regions of a fixed team size. A team per call on
 // two cores, beside a second engine, cost ~30 ms a label against ~5 ms with none: each reader's
 // thread makes every region inactive (no active levels; num_threads would not do, the regions
@@ -25,6 +22,8 @@ namespace {
 // starts: setting it at the first start-up, as was done, came too late.
 void NoOpenMpTeam() { omp_set_max_active_levels(0); }
 
+// Tesseract's start-up sets process-wide parameters: one start-up at a time. Started engines
+// are independent (Tesseract 4 and later) and may run side by side.
 std::mutex& StartMutex() {
   static std::mutex mu;
   return mu;
@@ -37,13 +36,15 @@ cv::Mat1b ScaledCrop(const cv::Mat1b& gray, const cv::Rect& box, double target_h
   const cv::Rect r = box & cv::Rect(0, 0, gray.cols, gray.rows);
   cv::Mat1b crop;
   if (r.area() <= 0) return crop;
-  cv::Mat1b src = gray(r);
+  cv::Mat1b src = gray(r);  // (a view: the sharpened crop is a copy of its own)
   if (sharpen > 0) {
     cv::Mat1f f, blurred;
     src.convertTo(f, CV_32F);
     cv::GaussianBlur(f, blurred, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
-    cv::Mat1f out = f * (1 + sharpen) - blurred * sharpen;
-    out.convertTo(src, CV_8U);  // saturates
+    const cv::Mat1f out = f * (1 + sharpen) - blurred * sharpen;
+    cv::Mat1b sharpened;
+    out.convertTo(sharpened, CV_8U);  // saturates
+    src = sharpened;
   }
   const double f = std::clamp(target_height_px / r.height, 1.0, 6.0);
   cv::resize(src, crop, cv::Size(), f, f, cv::INTER_CUBIC);
