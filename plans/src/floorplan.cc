@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
-#include <thread>
 
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/io.h"
@@ -856,7 +855,7 @@ std::vector<cv::Rect> GlyphWords(const cv::Mat1b& glyphs, double px_per_m, size_
         heights.push_back(gs(k, cv::CC_STAT_HEIGHT));
   }
   std::vector<cv::Rect> words;
-  if (heights.empty() || heights.size() < min_glyphs) return words;
+  if (heights.size() < std::max<size_t>(1, min_glyphs)) return words;
   std::nth_element(heights.begin(), heights.begin() + long(heights.size() / 2), heights.end());
   const int glyph_h = heights[heights.size() / 2];
   const int join = std::max(2, int(std::lround(0.5 * glyph_h)));
@@ -1664,14 +1663,13 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // (independent of each other, and mostly loops of their own; the result does not depend
   // on the timing).
   cv::Mat1b signs;
-  std::thread sign_thread(
-      [&] { signs = SignBlobs(e.colour, e.hsv, int(opt.colour_saturation_min * 255), pr.box, s); });
+  Beside sign_search([&] { signs = SignBlobs(e.colour, e.hsv, int(opt.colour_saturation_min * 255), pr.box, s); });
   // Hairline partitions too faint for the enhancement's line test (plans drawn small or
   // pale): looked for on the plan only, they take part as faint ink (they separate spaces,
   // they close no door).
   cv::Mat1b hair = cv::Mat1b::zeros(e.gray.size());
   Hairlines(e.gray(pr.box), opt.hairline_dip).copyTo(hair(pr.box));
-  sign_thread.join();
+  sign_search.Join();
   {
     cv::Mat1b plan = pr.region.clone();  // the region is closed ink: its rooms' middles are not in it
     if (!pr.outline.empty()) cv::drawContours(plan, std::vector<std::vector<cv::Point>>{pr.outline}, 0, 255, cv::FILLED);

@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <thread>
 
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/io.h"
@@ -317,22 +315,11 @@ Match MatchFootprint(const std::vector<cv::Point>& outline, const std::vector<st
   };
   std::vector<std::pair<double, Match>> fits(candidates.size(), {-1.0, Match{}});
   {
-    std::exception_ptr failed;
-    std::thread other([&] {
-      try {
-        for (size_t i = 1; i < candidates.size(); i += 2) fits[i] = fit_one(candidates[i]);
-      } catch (...) {
-        failed = std::current_exception();
-      }
+    Beside odd([&] {
+      for (size_t i = 1; i < candidates.size(); i += 2) fits[i] = fit_one(candidates[i]);
     });
-    try {
-      for (size_t i = 0; i < candidates.size(); i += 2) fits[i] = fit_one(candidates[i]);
-    } catch (...) {
-      other.join();
-      throw;
-    }
-    other.join();
-    if (failed) std::rethrow_exception(failed);
+    for (size_t i = 0; i < candidates.size(); i += 2) fits[i] = fit_one(candidates[i]);
+    odd.Join();
   }
   for (size_t i = 0; i < candidates.size(); ++i) {
     const OsmBuilding* b = candidates[i];

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <map>
 #include <memory>
-#include <thread>
+#include <optional>
 
 #include "stages.h"
 #include "text_reader.h"
@@ -168,13 +168,6 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
 
 namespace {
 
-// The box of each room's number (empty where none): words of solid glyphs (joined along
-// their rows across half the median glyph height; at least 1.2 times as wide as tall, neither
-// sparse specks nor a solid bar, at most three glyphs high: no door's arc or sign), the room
-// the one most of the word lies in. A room's number is set larger than the names under it:
-// of the words in rooms, those at least 0.7 of the 80th percentile height are the numbers'
-// class (no larger than 1.6 of it); a room's number is its tallest such word, the upper of
-// two as tall.
 // A label's box run on along its rows over ink the wall image took (a label joined to a door's
 // arc is a wall there): columns of ink within the label's rows, up to `join` px apart and three
 // label heights far, and none in the bands just above and below it (a wall or an arc across).
@@ -200,6 +193,11 @@ cv::Rect RunOnAlongRows(const cv::Mat1b& ink, cv::Rect b, int join) {
   return b;
 }
 
+// The box of each room's number (empty where none): the plan's words of solid glyphs
+// (GlyphWords), each in the room most of its ink lies in. A room's number is set larger than
+// the names under it: of the words in rooms, those at least 0.7 of the 80th percentile height
+// are the numbers' class (no larger than 1.6 of it); a room's number is its tallest such word,
+// the upper of two as tall; then run on along its rows (RunOnAlongRows).
 std::vector<cv::Rect> RoomNumberBoxes(const cv::Mat1b& glyphs_all, const cv::Mat1b& ink, const FloorPlanPx& fp,
                                       double px_per_m) {
   std::vector<cv::Rect> out(fp.spaces.size());
@@ -252,17 +250,16 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   std::vector<std::string> refs(fp.spaces.size());
   static const char* const kRoomNumberAlphabet = "0123456789.-ABCDEFGHIJKLMNOPQRSTUVWXYZ";
   std::unique_ptr<TextLineReader> own;
-  if (!first) own = std::make_unique<TextLineReader>(kRoomNumberAlphabet);
-  TextLineReader& reader = first ? *first : *own;
-  reader.SetWhitelist(kRoomNumberAlphabet);
+  TextLineReader& reader = GivenOrOwn(first, &own, kRoomNumberAlphabet);
   int too_small = 0;
   bool warned = false;
   // Solid ink: the faint-line response would blur glyphs into taller blobs.
-  const cv::Mat1b glyphs_all = e.dark & ~e.faint & fp.inside & ~fp.walls & ~fp.bridges;
+  const cv::Mat1b ink = e.dark & ~e.faint;
+  const cv::Mat1b glyphs_all = ink & fp.inside & ~fp.walls & ~fp.bridges;
   int read = 0;
   std::vector<size_t> words_of;      // the space of each word read
   std::vector<cv::Rect> word_boxes;
-  const std::vector<cv::Rect> label = RoomNumberBoxes(glyphs_all, e.dark & ~e.faint, fp, px_per_m);
+  const std::vector<cv::Rect> label = RoomNumberBoxes(glyphs_all, ink, fp, px_per_m);
   for (size_t i = 0; i < fp.spaces.size(); ++i) {
     const cv::Rect& best = label[i];
     if (best.area() == 0) continue;
@@ -294,17 +291,15 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
     std::vector<cv::Rect> dealt[2];
     for (size_t k = 0; k < word_boxes.size(); ++k) dealt[k % 2].push_back(word_boxes[k]);
     std::vector<std::string> got[2];  // got[1] stays empty when the second engine does not start
-    std::thread other;
+    std::optional<Beside> other;
     if (dealt[1].size() >= 4)
-      other = std::thread([&] {
+      other.emplace([&] {
         std::unique_ptr<TextLineReader> mine;
-        if (!second) mine = std::make_unique<TextLineReader>(kRoomNumberAlphabet);
-        TextLineReader& r2 = second ? *second : *mine;
-        r2.SetWhitelist(kRoomNumberAlphabet);
+        TextLineReader& r2 = GivenOrOwn(second, &mine, kRoomNumberAlphabet);
         if (r2.Start()) got[1] = r2.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen);
       });
     got[0] = reader.ReadLines(e.gray, dealt[0], kLabelHeightPx, kSharpen);
-    if (other.joinable()) other.join();
+    if (other) other->Join();
     if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen);
     for (size_t k = 0; k < word_boxes.size(); ++k) texts[k] = got[k % 2][k / 2];
   }

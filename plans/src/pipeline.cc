@@ -7,8 +7,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <cmath>
-#include <exception>
-#include <thread>
 
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/io.h"
@@ -235,21 +233,10 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // The escape routes and the overlay are found and drawn beside the room numbers' reading
   // and the spaces' outlines (the main thread waits for them before the routes go in).
   std::vector<plans::EscapeRoutePx> routes_px;
-  std::exception_ptr overlay_error;
-  std::thread overlay([&] {
-    try {
-      routes_px = plans::ExtractEscapeRoutes(en, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate);
-      DrawOverlay(en, fp, match, routes_px, &res.overlay_png);
-    } catch (...) {
-      overlay_error = std::current_exception();
-    }
+  plans::Beside overlay([&] {
+    routes_px = plans::ExtractEscapeRoutes(en, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate);
+    DrawOverlay(en, fp, match, routes_px, &res.overlay_png);
   });
-  struct JoinOnExit {
-    std::thread& t;
-    ~JoinOnExit() {
-      if (t.joinable()) t.join();
-    }
-  } join_overlay{overlay};
   const std::vector<std::string> refs =
       plans::ReadRoomNumbers(en, region, fp, px_per_m > 0 ? px_per_m : fp.px_per_m_estimate,
                              opt.extract.min_label_px, rep, readers.Get(0), readers.Get(1));
@@ -387,8 +374,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     s.spaces.push_back(std::move(out));
   }
   lap("spaces");
-  if (overlay.joinable()) overlay.join();
-  if (overlay_error) std::rethrow_exception(overlay_error);
+  overlay.Join();
   lap("overlay");
   for (const auto& route : routes_px) {
     EscapeRoute er;

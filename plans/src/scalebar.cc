@@ -144,12 +144,8 @@ ScaleBar FindScaleBar(const Enhanced& e, const PlanRegion& pr, Report* report, T
   if (bars.size() > 8) bars.resize(8);
   static const char* const kScaleAlphabet = "0123456789m ";
   std::unique_ptr<TextLineReader> own;
-  if (!started) {
-    own = std::make_unique<TextLineReader>(kScaleAlphabet);
-    if (!own->Start()) return result;
-  }
-  TextLineReader& reader = started ? *started : *own;
-  reader.SetWhitelist(kScaleAlphabet);
+  TextLineReader& reader = GivenOrOwn(started, &own, kScaleAlphabet);
+  if (!reader.Start()) return result;
   // The largest number followed by "m" is the bar's length.
   auto metres_in = [](const std::string& t) {
     double metres = 0;

@@ -3,7 +3,11 @@
 // include it to check each stage on small fixtures.
 #include <opencv2/core.hpp>
 
+#include <exception>
+#include <functional>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "indoorkit/navmodel/model.h"
@@ -14,6 +18,34 @@
 namespace indoorkit::plans {
 
 class TextLineReader;
+
+/// A task run on a second thread beside the caller's own work (the stages use both cores).
+/// Join() waits for it and rethrows what it threw; the destructor waits too, so an exception
+/// on the caller's side leaves no thread running on its locals.
+class Beside {
+ public:
+  explicit Beside(std::function<void()> task)
+      : thread_([this, task = std::move(task)] {
+          try {
+            task();
+          } catch (...) {
+            error_ = std::current_exception();
+          }
+        }) {}
+  ~Beside() {
+    if (thread_.joinable()) thread_.join();
+  }
+  Beside(const Beside&) = delete;
+  Beside& operator=(const Beside&) = delete;
+  void Join() {
+    if (thread_.joinable()) thread_.join();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  std::exception_ptr error_;  // (before the thread: set by it)
+  std::thread thread_;
+};
 
 /// Decodes a photo; refuses non-images, truncated files and absurd sizes before allocating.
 cv::Mat3b DecodePhoto(const std::vector<uint8_t>& bytes, const std::string& name);

@@ -91,6 +91,15 @@ void TextLineReader::SetWhitelist(const std::string& whitelist) {
   if (started_) api_->SetVariable("tessedit_char_whitelist", whitelist_.c_str());
 }
 
+TextLineReader& GivenOrOwn(TextLineReader* given, std::unique_ptr<TextLineReader>* own, const std::string& whitelist) {
+  if (!given) {
+    *own = std::make_unique<TextLineReader>(whitelist);
+    return **own;
+  }
+  given->SetWhitelist(whitelist);
+  return *given;
+}
+
 TextReaders::TextReaders(int count, const std::string& whitelist) : ok_(size_t(count), 0) {
   for (int i = 0; i < count; ++i) {
     readers_.push_back(std::make_unique<TextLineReader>(whitelist));

@@ -40,6 +40,10 @@ class TextLineReader {
   bool started_ = false, failed_ = false;
 };
 
+/// `given` when there is one, else a reader of its own made into `own`; its whitelist set to
+/// `whitelist` either way (Start() it before use: a given engine is started already).
+TextLineReader& GivenOrOwn(TextLineReader* given, std::unique_ptr<TextLineReader>* own, const std::string& whitelist);
+
 /// Engines started in the background, each in a thread of its own, as soon as the pipeline
 /// begins: a start-up costs ~95 ms, and the first text is read only after the plan region is
 /// found. Get(i) waits for engine i's start-up; it is then the caller's (one thread at a time).

@@ -353,8 +353,8 @@ World GenerateWorld(const WorldOptions& opt, Report* report) {
   for (const auto& l : sheet.labels) labels.push_back({{"text", l.text}, {"space", l.space}, {"box", Rect(l.box)}});
   for (const auto& l : sheet.labels)
     for (const auto& st : world.building.storeys)
-      for (const auto& sp : st.spaces)
-        if (sp.id == l.space && !sp.ref.empty() && sp.ref == l.text) world.refs_shown.push_back(sp.id);
+      if (const Space* sp = st.FindSpace(l.space); sp && !sp->ref.empty() && sp->ref == l.text)
+        world.refs_shown.push_back(sp->id);
   json routes = json::array();
   for (const auto& r : scene.escape_routes) {
     json line = json::array();
