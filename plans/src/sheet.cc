@@ -336,6 +336,23 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
   const Cand* best = nullptr;
   for (const auto& c : cands)
     if (c.brightness > 0.75 * best_bright && (!best || c.area > best->area)) best = &c;
+  // ... unless it is a stretch of wall around the sheet (bounded by a pillar, a ceiling, a
+  // skirting board): a board's frame is a band, so the next quad inside a board (the sheet;
+  // a quad's edge gives a few contours a pixel or two apart, within 10 % in area) covers most
+  // of it, and paper is the brightest thing on a wall. When that next quad covers under half
+  // and is clearly brighter, it is the sheet (or its board): a legend box inside the sheet
+  // is not looked at, the sheet around it comes first.
+  for (;;) {
+    const Cand* inner = nullptr;
+    for (const auto& c : cands) {
+      if (c.area >= 0.9 * best->area || (inner && c.area <= inner->area)) continue;
+      bool inside = true;
+      for (const auto& p : c.quad) inside = inside && cv::pointPolygonTest(best->quad, p, false) > 0;
+      if (inside) inner = &c;
+    }
+    if (!inner || inner->area >= 0.5 * best->area || inner->brightness < 1.08 * best->brightness) break;
+    best = inner;
+  }
   res.found = true;
 
   // Sides: contour points near each quad side, away from the corners, in full-res pixels.

@@ -109,6 +109,30 @@ TEST(PlanStages, NotePinnedBesideTheSheetIsNoPartOfIt) {
   for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 6.0) << i;
 }
 
+TEST(PlanStages, TheSheetIsFoundOnAStretchOfWallBetweenAPillarAndTwoBands) {
+  // The wall between a dark pillar on the left, a ceiling band and a skirting band is a
+  // large bright quad of its own (its right side a few pixels inside the photo's edge, so
+  // not the photo's crop), drawn square to the photo while the sheet is seen obliquely:
+  // rectified by it, the plan stays sheared. The sheet (brighter, under half the stretch) is
+  // taken, and not the legend box inside the sheet (brighter than its surround too).
+  cv::Mat3b sheet(707, 1000, cv::Vec3b(250, 250, 250));
+  cv::rectangle(sheet, cv::Rect(300, 150, 300, 300), cv::Scalar(0, 0, 0), 12);
+  cv::rectangle(sheet, cv::Rect(150, 560, 700, 110), cv::Scalar(0, 0, 0), 3);  // the legend box
+  const std::vector<cv::Point2f> src = {{0, 0}, {1000, 0}, {1000, 707}, {0, 707}};
+  const std::vector<cv::Point2f> dst = {{380, 260}, {880, 220}, {900, 640}, {360, 600}};
+  cv::Mat3b photo(900, 1200, cv::Vec3b(200, 205, 210));
+  cv::rectangle(photo, cv::Rect(0, 0, 120, 900), cv::Scalar(110, 90, 70), cv::FILLED);    // the pillar
+  cv::rectangle(photo, cv::Rect(120, 0, 1080, 60), cv::Scalar(150, 145, 150), cv::FILLED);  // ceiling
+  cv::rectangle(photo, cv::Rect(120, 840, 1080, 60), cv::Scalar(150, 145, 150), cv::FILLED);  // skirting
+  cv::rectangle(photo, cv::Rect(1192, 60, 8, 780), cv::Scalar(120, 120, 120), cv::FILLED);  // a door frame
+  cv::warpPerspective(sheet, photo, cv::getPerspectiveTransform(src, dst), photo.size(), cv::INTER_LINEAR,
+                      cv::BORDER_TRANSPARENT);
+  Report r;
+  const plans::SheetResult res = plans::FindAndRectifySheet(photo, SheetOptions{}, &r);
+  ASSERT_TRUE(res.found);
+  for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 6.0) << i;
+}
+
 TEST(PlanStages, SheetInAFrameIsCutOutOfItWithItsOwnAspect) {
   // An A-series sheet (1.414) in a black frame 50 px wide all round: the frame's outline is
   // the bright quad's (1.373); the sheet's aspect is the sheet's, with a dark title band
