@@ -10,6 +10,7 @@
 #include <map>
 
 #include "indoorkit/navmodel/error.h"
+#include "indoorkit/navmodel/geometry.h"
 #include "indoorkit/navmodel/io.h"
 #include "stages.h"
 
@@ -75,7 +76,7 @@ cv::Mat1b Hairlines(const cv::Mat1b& gray, double dip) {
     for (int i = 1; i < n; ++i) {
       const int x0 = st(i, cv::CC_STAT_LEFT), y0 = st(i, cv::CC_STAT_TOP);
       const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
-      if (w < kMinLength || h > 5 || y0 < 3 || y0 + h + 3 > g.rows) continue;
+      if (w < kMinLength || h > 6 || y0 < 3 || y0 + h + 3 > g.rows) continue;
       // Per column: the component's darkest row, compared with the rows 3 px away.
       std::vector<int> row(size_t(w), -1);
       std::vector<uchar> is_dark(size_t(w), 0);
@@ -91,6 +92,20 @@ cv::Mat1b Hairlines(const cv::Mat1b& gray, double dip) {
         dark += is_dark[size_t(x - x0)];
       }
       if (cols < kMinLength || dark < 0.7 * cols) continue;
+      // A response 6 rows tall is a hairline the camera blurred (sigma 1.5 px) when its
+      // darkest pixels run straight: within a pixel of their least-squares line at 85 % of
+      // its columns (the line may lean with the rectification's residual tilt); the smear of
+      // a row of small glyphs wanders across its height.
+      if (h > 5) {
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (int x = 0; x < w; ++x)
+          if (row[size_t(x)] >= 0) sx += x, sy += row[size_t(x)], sxx += double(x) * x, sxy += double(x) * row[size_t(x)];
+        const double den = cols * sxx - sx * sx;
+        const double slope = den > 0 ? (cols * sxy - sx * sy) / den : 0, at0 = (sy - slope * sx) / cols;
+        int near = 0;
+        for (int x = 0; x < w; ++x) near += row[size_t(x)] >= 0 && std::abs(row[size_t(x)] - (at0 + slope * x)) <= 1.0;
+        if (near < 0.85 * cols) continue;
+      }
       // The window smears a line half its length past the line's ends (into the corridor a
       // partition stops at): only the stretches dark at 5 of 7 columns are kept.
       for (int x = 0; x < w; ++x) {
@@ -2429,8 +2444,20 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::findContours(m | (grown(pad) == i), cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, pad.tl());
     for (size_t c = 0; c < cs.size(); ++c) {
       if (hier[c][3] >= 0 && cv::contourArea(cs[c]) < min_area_px * 0.5) continue;  // specks
+      // Simplified within 1.2 px, or finer where the pixel set's edge of that (the model's
+      // outline, PixelSetBoundary) would cross itself: simplified, two parts of a space on
+      // either side of a wall a pixel thin come closer than a pixel, their edges cross, and
+      // the outline is cut to its largest loop (seed 36: a corridor lost 91 of its 492 m2).
       std::vector<cv::Point> a;
-      cv::approxPolyDP(cs[c], a, 1.2, true);
+      const bool hole = hier[c][3] >= 0;
+      for (double eps : {1.2, 0.5, 0.0}) {
+        if (eps > 0) cv::approxPolyDP(cs[c], a, eps, true);
+        else a = cs[c];
+        if (a.size() < 3) break;
+        Ring edge;
+        for (const auto& p : PixelSetBoundary(a, hole)) edge.emplace_back(p.x, p.y);
+        if (!RingSelfIntersects(edge)) break;
+      }
       if (a.size() < 3) continue;
       if (hier[c][3] < 0) sp.rings.insert(sp.rings.begin(), a);
       else sp.rings.push_back(a);

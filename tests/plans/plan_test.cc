@@ -1606,6 +1606,37 @@ TEST(PlanPipeline, SpecksUnderTheSignsDoNotCutTheCorridors) {
   EXPECT_GT(e.spaces.recall, 0.9);
 }
 
+TEST(PlanPipeline, HairlinePartitionsTheCameraBlurredSplitTheRooms) {
+  // Seed 74 (fr, 16 px/m, the photo blurred at sigma 1.5 px): the rooms' partitions are pale
+  // hairlines whose response in the hairline test is 6 rows tall. Taken as walls when their
+  // darkest pixels run straight, 48 of 53 rooms are found (33 before, rooms pairwise one).
+  const EvalResult e = RunAndScore(74);
+  EXPECT_GT(e.spaces.recall, 0.85);
+  EXPECT_GT(e.spaces.precision, 0.9);
+}
+
+TEST(PlanPipeline, ASimplifiedOutlineDoesNotCrossItselfAndLoseAPartOfItsSpace) {
+  // Seed 36 (cad): a corridor runs round both sides of a wall a pixel thin by its stairs;
+  // simplified within 1.2 px its two sides came closer than a pixel, the pixel set's edge
+  // crossed itself there and the outline was cut to its largest loop (401 of 492 m2,
+  // boundary RMS 0.43 m). Simplified finer there, nothing is cut.
+  Report report;
+  const GeneratedRun g = RunOnSeed(36, &report);
+  for (const auto& f : report.findings())
+    EXPECT_NE(f.code, Code::kPlanSpaceRepaired) << f.element << ": " << f.message;
+  const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
+  EXPECT_LT(e.boundary_rms_m, 0.3);
+  EXPECT_GT(e.spaces.recall, 0.9);
+}
+
+TEST(PlanPipeline, ThePlanIsFoundOnASheetHungBetweenAPillarAndTwoBands) {
+  // Seed 72: the wall stretch round the sheet was taken for the board (0 of 22 spaces, the
+  // footprint matched on a building 120 m away).
+  const EvalResult e = RunAndScore(72);
+  EXPECT_LT(e.centroid_error_m, 0.3);
+  EXPECT_GT(e.spaces.recall, 0.9);
+}
+
 TEST(PlanPipeline, SmallBlurredRoomNumbersAreRead) {
   // Seed 14 (fr): its 69 room numbers are printed 8-10 px high and blurred by the photo.
   // Read as they are, 0.28 of them came out right (an E dropped, 1 for I); sharpened before
