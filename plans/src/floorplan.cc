@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <set>
 
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/geometry.h"
@@ -621,9 +622,10 @@ cv::Mat1b AcrossSigns(const cv::Mat1b& fill, const cv::Mat1b& hidden) {
 // wall by its body: the solid ink without the long lines that pass it (partitions, walls),
 // opened by a square the thinnest walls do not hold, leaves a short bar at most a label high
 // that fills most but not all of its box, does not lie on a wall's line, and whose brightness
-// the glyphs modulate along it. Returns the ink of such bars (all of it round each, the long
-// lines through it excepted), to be taken out of the walls; `labels` counts the bars. All on
-// the plan's box.
+// the glyphs modulate along it; where the photo left the glyphs apart, a word of them (below).
+// Returns the ink of such bars (all of it round each, the long lines through it excepted) and
+// words (their glyphs), to be taken out of the walls; `labels` counts them. All on the plan's
+// box.
 cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box, double s, int max_gap_px, int* labels) {
   *labels = 0;
   const cv::Mat1b gray = e.gray(box);
@@ -647,6 +649,25 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
   cv::Mat1b o = out(box);
   // A label 5 mm high on a plan drawn 1:300 is 1.5 m high in it, with the blur a little more.
   const double max_h = std::max(8.0, 1.8 * s);
+  // A door's leaf and swing drawn on a wall open into a bar too, and so does a piece of wall
+  // between a door and a sign; but such a piece lies on its wall's line: beyond a gap no
+  // wider than a door the wall runs on along the bar's rows, longer than the bar. Beyond a
+  // label's end lie a partition's few pixels, the next room and its label.
+  auto on_wall_line = [&](const cv::Rect& b) {
+    const int run_len = std::max(int(std::lround(1.5 * s)), int(std::lround(1.5 * b.width)));
+    for (int dir = -1; dir <= 1; dir += 2) {
+      int run = 0;
+      for (int k = 0; k <= max_gap_px + run_len; ++k) {
+        const int x = dir < 0 ? b.x - 1 - k : b.br().x + k;
+        if (x < 0 || x >= ink.cols) break;
+        bool any = false;
+        for (int y = b.y; y < b.br().y && !any; ++y) any = ink(y, x) != 0;
+        run = any ? run + 1 : 0;
+        if (run >= run_len) return true;
+      }
+    }
+    return false;
+  };
   for (int i = 1; i < n; ++i) {
     const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
     if (h < 4 || h > max_h || w < 1.2 * h || w > 8 * h) continue;
@@ -655,24 +676,7 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
     // Blurred glyphs fill their bar, but not all of it; a solid piece of wall does, a door's
     // leaf and frame drawn round its opening (a U) half of theirs at most.
     if (fill < 0.5 || fill > 0.92) continue;
-    // A door's leaf and swing drawn on a wall open into a bar too, and so does a piece of
-    // wall between a door and a sign; but such a piece lies on its wall's line: beyond a
-    // gap no wider than a door the wall runs on along the bar's rows, longer than the bar.
-    // Beyond a label's end lie a partition's few pixels, the next room and its label.
-    const int run_len = std::max(int(std::lround(1.5 * s)), int(std::lround(1.5 * w)));
-    bool on_wall = false;
-    for (int dir = -1; dir <= 1 && !on_wall; dir += 2) {
-      int run = 0;
-      for (int k = 0; k <= max_gap_px + run_len && !on_wall; ++k) {
-        const int x = dir < 0 ? b.x - 1 - k : b.br().x + k;
-        if (x < 0 || x >= ink.cols) break;
-        bool any = false;
-        for (int y = b.y; y < b.br().y && !any; ++y) any = ink(y, x) != 0;
-        run = any ? run + 1 : 0;
-        on_wall = run >= run_len;
-      }
-    }
-    if (on_wall) continue;
+    if (on_wall_line(b)) continue;
     // Glyphs, their counters and the gaps between them modulate the brightness along the
     // bar; a wall's ink is flat but for its ends. The horizontal variation per unit of ink
     // darkness (measured on generated plans): over the whole bar walls 0.02-0.07, blurred
@@ -689,6 +693,45 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
     if (texture(0, 0) < 0.1 && texture(2, 1) < 0.06) continue;
     const cv::Rect g = Padded(b, 2, ink.size());
     o(g) |= all(g) & ~keep(g);
+    ++*labels;
+  }
+  // Labels whose glyphs the photo left apart are no bar: words of glyphs (as the OCR finds
+  // them) a label high, off the walls' lines. Bridged along their row, such a label and the
+  // partition it nearly touches, and the next room's label, were a wall across both rooms
+  // (seed 44, cad at 15 px/m: 15 small rooms in two).
+  const cv::Mat1b loose = ink & ~keep;
+  int join = 0;
+  const std::vector<cv::Rect> words = GlyphWords(loose, s, 4, &join);
+  const int glyph_h = 2 * join;
+  cv::Mat1i gl, gs;
+  cv::Mat gc;
+  if (!words.empty()) cv::connectedComponentsWithStats(loose, gl, gs, gc, 8, CV_32S);
+  for (const cv::Rect& b : words) {
+    if (b.height < 4 || b.height > max_h || cv::countNonZero(o(b)) > 0 || on_wall_line(b)) continue;
+    // Its glyphs only: a partition's stub the word's box takes in stays.
+    cv::Mat1b glyphs = cv::Mat1b::zeros(b.size());
+    std::set<int> glyph_ids;
+    int word_ink = 0, glyph_ink = 0;
+    for (int y = b.y; y < b.br().y; ++y)
+      for (int x = b.x; x < b.br().x; ++x) {
+        const int k = gl(y, x);
+        if (k <= 0) continue;
+        ++word_ink;
+        if (gs(k, cv::CC_STAT_HEIGHT) <= 1.3 * glyph_h + 1 && gs(k, cv::CC_STAT_WIDTH) <= 2 * glyph_h + 1) {
+          glyphs(y - b.y, x - b.x) = 255;
+          if (gs(k, cv::CC_STAT_HEIGHT) >= 0.6 * glyph_h) glyph_ids.insert(k);
+          ++glyph_ink;
+        }
+      }
+    // ... of three glyphs or more a glyph high, most of its ink (a wall's piece between two
+    // doors, its partition's stub on it, is a word of one or two pieces; a dashed partition
+    // one of dashes a few pixels high, seed 39).
+    if (glyph_ids.size() < 3 || glyph_ink < 0.8 * word_ink) continue;
+    const cv::Rect g = Padded(b, 2, ink.size());
+    cv::Mat1b near = cv::Mat1b::zeros(g.size());
+    glyphs.copyTo(near(b - g.tl()));
+    cv::dilate(near, near, cv::Mat());
+    o(g) |= all(g) & near & ~keep(g);
     ++*labels;
   }
   return out;
@@ -1697,7 +1740,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     label_ink = LabelInk(e, pr.raw, pr.box, s, max_gap_px, &labels);
     if (report && labels)
       report->Add(Code::kPlanLabelsOutOfWalls, Severity::kInfo, "bridge", "",
-                  std::to_string(labels) + " label bars (blurred glyphs) taken out of the wall image");
+                  std::to_string(labels) + " labels (bars of blurred glyphs, words of glyphs apart) taken out of the wall image");
   }
   const cv::Mat1b plan_ink = pr.raw & ~label_ink;
   hair &= ~label_ink;

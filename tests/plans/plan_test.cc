@@ -684,6 +684,23 @@ TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
   EXPECT_EQ(spaces(opt).first, 7) << "without it the upper row of rooms is one space";
 }
 
+TEST(PlanStages, LabelsWhoseGlyphsStayApartAreNoWallAcrossTheirRooms) {
+  // Seed 44's small rooms (cad, 15 px/m): labels nearly as wide as their rooms, the glyphs
+  // apart after the blur (no bar), a pixel or two from the partitions. Bridged along their
+  // row, the labels and the partitions between them were one wall across every room.
+  cv::Mat3f img(260, 900, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(60, 60, 780, 120), k, 4);  // 52 x 8 m
+  for (int x = 120; x < 840; x += 60) cv::line(img, cv::Point(x, 60), cv::Point(x, 180), k, 2);
+  for (int i = 0; i < 13; ++i)
+    cv::putText(img, "1.0" + std::to_string(10 + i), cv::Point(65 + 60 * i, 125), cv::FONT_HERSHEY_SIMPLEX, 0.46, k, 1,
+                cv::LINE_AA);
+  const cv::Mat3b photo = Photographed(img, 0.9, 1.5, 5);
+  ExtractOptions opt;
+  opt.split_at_labels = false;
+  EXPECT_EQ(ExtractAt(photo, 15.0, opt).spaces.size(), 13u);
+}
+
 TEST(PlanStages, WallPieceBetweenADoorAndASignIsKept) {
   // Corridor wall: ...wall | 1 m door | 0.4 m wall piece | sign over the wall | wall...
   // The short piece touches nothing; it is a wall all the same, and the door is found.
