@@ -707,7 +707,8 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
   cv::Mat gc;
   if (!words.empty()) cv::connectedComponentsWithStats(loose, gl, gs, gc, 8, CV_32S);
   for (const cv::Rect& b : words) {
-    if (b.height < 4 || b.height > max_h || cv::countNonZero(o(b)) > 0 || on_wall_line(b)) continue;
+    if (b.height < 4 || b.height > max_h || b.width > 8 * b.height || cv::countNonZero(o(b)) > 0 || on_wall_line(b))
+      continue;
     // Its glyphs only: a partition's stub the word's box takes in stays.
     cv::Mat1b glyphs = cv::Mat1b::zeros(b.size());
     std::set<int> glyph_ids;
@@ -719,13 +720,15 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
         ++word_ink;
         if (gs(k, cv::CC_STAT_HEIGHT) <= 1.3 * glyph_h + 1 && gs(k, cv::CC_STAT_WIDTH) <= 2 * glyph_h + 1) {
           glyphs(y - b.y, x - b.x) = 255;
-          if (gs(k, cv::CC_STAT_HEIGHT) >= 0.6 * glyph_h) glyph_ids.insert(k);
+          if (gs(k, cv::CC_STAT_HEIGHT) >= 0.6 * glyph_h && gs(k, cv::CC_STAT_WIDTH) <= 1.5 * gs(k, cv::CC_STAT_HEIGHT))
+            glyph_ids.insert(k);
           ++glyph_ink;
         }
       }
-    // ... of three glyphs or more a glyph high, most of its ink (a wall's piece between two
-    // doors, its partition's stub on it, is a word of one or two pieces; a dashed partition
-    // one of dashes a few pixels high, seed 39).
+    // ... of three glyphs or more, each a glyph high and no wider than 1.5 times that, most of
+    // its ink (a wall's piece between two doors, its partition's stub on it, is a word of one
+    // or two pieces, seed 22; a dashed partition one of dashes a few pixels high, seed 39; a
+    // corridor wall broken by doors, their leaves open, one of long L's).
     if (glyph_ids.size() < 3 || glyph_ink < 0.8 * word_ink) continue;
     const cv::Rect g = Padded(b, 2, ink.size());
     cv::Mat1b near = cv::Mat1b::zeros(g.size());
