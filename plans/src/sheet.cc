@@ -336,21 +336,37 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
   const Cand* best = nullptr;
   for (const auto& c : cands)
     if (c.brightness > 0.75 * best_bright && (!best || c.area > best->area)) best = &c;
-  // ... unless it is a stretch of wall around the sheet (bounded by a pillar, a ceiling, a
-  // skirting board): a board's frame is a band, so the next quad inside a board (the sheet;
-  // a quad's edge gives a few contours a pixel or two apart, within 10 % in area) covers most
-  // of it, and paper is the brightest thing on a wall. When that next quad covers under half
-  // and is clearly brighter, it is the sheet (or its board): a legend box inside the sheet
-  // is not looked at, the sheet around it comes first.
+  // ... unless it is a stretch of wall round the sheet (bounded by a pillar, a ceiling, a
+  // skirting board; seed 72). A board's frame is a band, so the next quad inside a board (a
+  // quad's edge gives a few contours a pixel or two apart, within 3 % in area) covers most of
+  // it; a wall's stretch round a sheet is wall, no paper: when the next quad inside covers
+  // under half, is clearly brighter, and the ring between the two holds no paper (its bright
+  // pixels, the 90th percentile, clearly darker than the inner quad's), the inner quad is the
+  // sheet or its board. A sheet round its plan's outline, a title band and panels darkening
+  // it, has paper in that ring (seed 253).
+  auto bright_level = [&](const cv::Mat1b& mask) {
+    int hist[256] = {0}, n = 0;
+    for (int y = 0; y < gray.rows; ++y)
+      for (int x = 0; x < gray.cols; ++x)
+        if (mask(y, x)) ++hist[gray(y, x)], ++n;
+    for (int v = 255, above = 0; v >= 0; --v)
+      if ((above += hist[v]) >= 0.1 * n) return double(v);
+    return 0.0;
+  };
   for (;;) {
     const Cand* inner = nullptr;
     for (const auto& c : cands) {
-      if (c.area >= 0.9 * best->area || (inner && c.area <= inner->area)) continue;
+      if (c.area >= 0.97 * best->area || (inner && c.area <= inner->area)) continue;
       bool inside = true;
       for (const auto& p : c.quad) inside = inside && cv::pointPolygonTest(best->quad, p, false) > 0;
       if (inside) inner = &c;
     }
     if (!inner || inner->area >= 0.5 * best->area || inner->brightness < 1.08 * best->brightness) break;
+    cv::Mat1b in = cv::Mat1b::zeros(gray.size()), ring = cv::Mat1b::zeros(gray.size());
+    cv::fillConvexPoly(in, inner->quad, 255);
+    cv::fillConvexPoly(ring, best->quad, 255);
+    ring &= ~in;
+    if (bright_level(ring) >= 0.92 * bright_level(in)) break;
     best = inner;
   }
   res.found = true;

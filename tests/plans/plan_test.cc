@@ -133,6 +133,27 @@ TEST(PlanStages, TheSheetIsFoundOnAStretchOfWallBetweenAPillarAndTwoBands) {
   for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 6.0) << i;
 }
 
+TEST(PlanStages, TheSheetInAThinFrameIsNotPassedOverForThePlansOutline) {
+  // Seed 253: a frame a few pixels wide, so the sheet's own quad covers 94 % of the frame's
+  // (taken for one edge's contours, it was skipped), and the plan's outline inside is a quad
+  // under half the frame's, brighter than the frame's with the sheet's dark title and
+  // panels in it. Rectified by the plan's outline alone, there was no sheet left to cut the
+  // drawing from: 0 of 71 spaces.
+  cv::Mat3b board(735, 1028, cv::Vec3b(175, 178, 180));
+  cv::Mat3b sheet = board(cv::Rect(14, 14, 1000, 707));
+  sheet.setTo(cv::Vec3b(245, 245, 245));
+  cv::rectangle(sheet, cv::Rect(20, 15, 640, 85), cv::Scalar(60, 140, 20), cv::FILLED);  // the title
+  cv::rectangle(sheet, cv::Rect(700, 30, 280, 200), cv::Scalar(30, 30, 200), cv::FILLED);  // a red panel
+  cv::rectangle(sheet, cv::Rect(700, 250, 280, 200), cv::Scalar(60, 140, 20), cv::FILLED);  // a green one
+  for (int y = 480; y < 690; y += 14) cv::line(sheet, cv::Point(710, y), cv::Point(960, y), cv::Scalar(40, 40, 40), 4);
+  cv::rectangle(sheet, cv::Rect(80, 150, 520, 440), cv::Scalar(0, 0, 0), 6);  // the plan
+  const std::vector<cv::Point2f> dst = {{160, 130}, {1060, 170}, {1030, 790}, {140, 750}};
+  Report r;
+  const plans::SheetResult res = PhotographAndRectify(board, dst, cv::Vec3b(110, 100, 95), 1000, &r);
+  ASSERT_TRUE(res.found);
+  for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 8.0) << i;
+}
+
 TEST(PlanStages, SheetInAFrameIsCutOutOfItWithItsOwnAspect) {
   // An A-series sheet (1.414) in a black frame 50 px wide all round: the frame's outline is
   // the bright quad's (1.373); the sheet's aspect is the sheet's, with a dark title band
