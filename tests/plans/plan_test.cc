@@ -69,6 +69,19 @@ plans::SheetResult PhotographAndRectify(const cv::Mat3b& board, const std::vecto
   return plans::FindAndRectifySheet(photo, opt, r);
 }
 
+// A sheet warped onto a photo already drawn (a wall with what stands round the sheet), its
+// corners landing on dst; then found. The corners found are to be within tol of dst.
+void ExpectSheetFoundAt(cv::Mat3b photo, const cv::Mat3b& sheet, const std::vector<cv::Point2f>& dst, double tol) {
+  const std::vector<cv::Point2f> src = {{0, 0}, {float(sheet.cols), 0}, {float(sheet.cols), float(sheet.rows)},
+                                        {0, float(sheet.rows)}};
+  cv::warpPerspective(sheet, photo, cv::getPerspectiveTransform(src, dst), photo.size(), cv::INTER_LINEAR,
+                      cv::BORDER_TRANSPARENT);
+  Report r;
+  const plans::SheetResult res = plans::FindAndRectifySheet(photo, SheetOptions{}, &r);
+  ASSERT_TRUE(res.found);
+  for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), tol) << i;
+}
+
 TEST(PlanStages, SheetRectificationRecoversAKnownQuad) {
   // A white sheet with a black square, warped by a known homography onto a grey wall.
   cv::Mat3b sheet(707, 1000, cv::Vec3b(250, 250, 250));
@@ -97,16 +110,9 @@ TEST(PlanStages, NotePinnedBesideTheSheetIsNoPartOfIt) {
   cv::Mat3b sheet(707, 1000, cv::Vec3b(60, 40, 170));
   cv::rectangle(sheet, cv::Rect(40, 40, 920, 627), cv::Scalar(250, 250, 250), cv::FILLED);
   cv::rectangle(sheet, cv::Rect(300, 200, 300, 300), cv::Scalar(0, 0, 0), 12);
-  const std::vector<cv::Point2f> src = {{0, 0}, {1000, 0}, {1000, 707}, {0, 707}};
-  const std::vector<cv::Point2f> dst = {{180, 140}, {950, 150}, {970, 700}, {200, 760}};
   cv::Mat3b photo(900, 1200, cv::Vec3b(120, 110, 100));
   cv::rectangle(photo, cv::Rect(900, 520, 200, 160), cv::Scalar(245, 245, 245), cv::FILLED);  // the note
-  cv::warpPerspective(sheet, photo, cv::getPerspectiveTransform(src, dst), photo.size(), cv::INTER_LINEAR,
-                      cv::BORDER_TRANSPARENT);
-  Report r;
-  const plans::SheetResult res = plans::FindAndRectifySheet(photo, SheetOptions{}, &r);
-  ASSERT_TRUE(res.found);
-  for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 6.0) << i;
+  ExpectSheetFoundAt(photo, sheet, {{180, 140}, {950, 150}, {970, 700}, {200, 760}}, 6.0);
 }
 
 TEST(PlanStages, TheSheetIsFoundOnAStretchOfWallBetweenAPillarAndTwoBands) {
@@ -118,19 +124,12 @@ TEST(PlanStages, TheSheetIsFoundOnAStretchOfWallBetweenAPillarAndTwoBands) {
   cv::Mat3b sheet(707, 1000, cv::Vec3b(250, 250, 250));
   cv::rectangle(sheet, cv::Rect(300, 150, 300, 300), cv::Scalar(0, 0, 0), 12);
   cv::rectangle(sheet, cv::Rect(150, 560, 700, 110), cv::Scalar(0, 0, 0), 3);  // the legend box
-  const std::vector<cv::Point2f> src = {{0, 0}, {1000, 0}, {1000, 707}, {0, 707}};
-  const std::vector<cv::Point2f> dst = {{380, 260}, {880, 220}, {900, 640}, {360, 600}};
   cv::Mat3b photo(900, 1200, cv::Vec3b(200, 205, 210));
   cv::rectangle(photo, cv::Rect(0, 0, 120, 900), cv::Scalar(110, 90, 70), cv::FILLED);    // the pillar
   cv::rectangle(photo, cv::Rect(120, 0, 1080, 60), cv::Scalar(150, 145, 150), cv::FILLED);  // ceiling
   cv::rectangle(photo, cv::Rect(120, 840, 1080, 60), cv::Scalar(150, 145, 150), cv::FILLED);  // skirting
   cv::rectangle(photo, cv::Rect(1192, 60, 8, 780), cv::Scalar(120, 120, 120), cv::FILLED);  // a door frame
-  cv::warpPerspective(sheet, photo, cv::getPerspectiveTransform(src, dst), photo.size(), cv::INTER_LINEAR,
-                      cv::BORDER_TRANSPARENT);
-  Report r;
-  const plans::SheetResult res = plans::FindAndRectifySheet(photo, SheetOptions{}, &r);
-  ASSERT_TRUE(res.found);
-  for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 6.0) << i;
+  ExpectSheetFoundAt(photo, sheet, {{380, 260}, {880, 220}, {900, 640}, {360, 600}}, 6.0);
 }
 
 TEST(PlanStages, TheSheetInAThinFrameIsNotPassedOverForThePlansOutline) {
