@@ -99,12 +99,22 @@ cv::Mat1b Hairlines(const cv::Mat1b& gray, double dip) {
       // a row of small glyphs wanders across its height.
       if (h > 5) {
         double sx = 0, sy = 0, sxx = 0, sxy = 0;
-        for (int x = 0; x < w; ++x)
-          if (row[size_t(x)] >= 0) sx += x, sy += row[size_t(x)], sxx += double(x) * x, sxy += double(x) * row[size_t(x)];
+        for (int x = 0; x < w; ++x) {
+          const int r = row[size_t(x)];
+          if (r < 0) continue;
+          sx += x;
+          sy += r;
+          sxx += double(x) * x;
+          sxy += double(x) * r;
+        }
         const double den = cols * sxx - sx * sx;
-        const double slope = den > 0 ? (cols * sxy - sx * sy) / den : 0, at0 = (sy - slope * sx) / cols;
+        const double slope = den > 0 ? (cols * sxy - sx * sy) / den : 0;
+        const double at0 = (sy - slope * sx) / cols;
         int near = 0;
-        for (int x = 0; x < w; ++x) near += row[size_t(x)] >= 0 && std::abs(row[size_t(x)] - (at0 + slope * x)) <= 1.0;
+        for (int x = 0; x < w; ++x) {
+          const int r = row[size_t(x)];
+          near += r >= 0 && std::abs(r - (at0 + slope * x)) <= 1.0;
+        }
         if (near < 0.85 * cols) continue;
       }
       // The window smears a line half its length past the line's ends (into the corridor a
