@@ -1,5 +1,7 @@
 #include "text_reader.h"
 
+#include "stages.h"
+
 #include <tesseract/baseapi.h>
 #include <tesseract/resultiterator.h>
 
@@ -101,20 +103,16 @@ TextLineReader& GivenOrOwn(TextLineReader* given, std::unique_ptr<TextLineReader
 }
 
 TextReaders::TextReaders(int count, const std::string& whitelist) : ok_(size_t(count), 0) {
-  for (int i = 0; i < count; ++i) {
-    readers_.push_back(std::make_unique<TextLineReader>(whitelist));
-    starting_.emplace_back([this, i] { ok_[size_t(i)] = readers_[size_t(i)]->Start(); });
-  }
+  for (int i = 0; i < count; ++i) readers_.push_back(std::make_unique<TextLineReader>(whitelist));
+  for (int i = 0; i < count; ++i)
+    starting_.push_back(std::make_unique<Beside>([this, i] { ok_[size_t(i)] = readers_[size_t(i)]->Start(); }));
 }
 
-TextReaders::~TextReaders() {
-  for (auto& t : starting_)
-    if (t.joinable()) t.join();
-}
+TextReaders::~TextReaders() = default;
 
 TextLineReader* TextReaders::Get(int i) {
   if (i < 0 || size_t(i) >= readers_.size()) return nullptr;
-  if (starting_[size_t(i)].joinable()) starting_[size_t(i)].join();
+  starting_[size_t(i)]->Join();
   return ok_[size_t(i)] ? readers_[size_t(i)].get() : nullptr;
 }
 

@@ -5,7 +5,6 @@
 
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace tesseract {
@@ -40,6 +39,8 @@ class TextLineReader {
   bool started_ = false, failed_ = false;
 };
 
+class Beside;
+
 /// `given` when there is one, else a reader of its own made into `own`; its whitelist set to
 /// `whitelist` either way (Start() it before use: a given engine is started already).
 TextLineReader& GivenOrOwn(TextLineReader* given, std::unique_ptr<TextLineReader>* own, const std::string& whitelist);
@@ -58,8 +59,8 @@ class TextReaders {
 
  private:
   std::vector<std::unique_ptr<TextLineReader>> readers_;
-  std::vector<std::thread> starting_;
   std::vector<char> ok_;
+  std::vector<std::unique_ptr<Beside>> starting_;  // (last: destroyed, so joined, first)
 };
 
 }  // namespace indoorkit::plans
