@@ -283,10 +283,12 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   // started for it when none is given). Sharpened: the labels of plans drawn small are
   // 8-12 px high and blurred by the photo. On 11 tuning worlds blurred under 0.9 px, labels
   // read right 0.59 unsharpened, 0.85 at amounts 3-7; on 10 blurred 1.0-1.3 px, 0.17 at 3,
-  // 0.24-0.30 at 5-7, 0.27 at 10 (seeds 1-40: ref accuracy 0.391 at 3, 0.404 at 6). The deal
-  // is fixed, so the texts are the same from run to run.
+  // 0.24-0.30 at 5-7, 0.27 at 10 (seeds 1-40: ref accuracy 0.391 at 3, 0.404 at 6). Scaled to
+  // 64 px high (the padded box): of the labels the plan prints, read right before the scheme's
+  // fit, seeds 1-40 0.487 at 48 px, 0.498 at 64, 0.501 at 72; seeds 41-80 0.345, 0.362, 0.356
+  // (0.351 at 80, 0.352 at 96). The deal is fixed, so the texts are the same from run to run.
   std::vector<std::string> texts(word_boxes.size());
-  constexpr double kLabelHeightPx = 48, kSharpen = 6;
+  constexpr double kLabelHeightPx = 64, kSharpen = 6;
   if (!word_boxes.empty() && reader.Start()) {
     std::vector<cv::Rect> dealt[2];
     for (size_t k = 0; k < word_boxes.size(); ++k) dealt[k % 2].push_back(word_boxes[k]);
