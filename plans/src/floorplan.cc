@@ -560,6 +560,51 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const c
   return out;
 }
 
+// The side safety signs are printed at on the plan (one size for all): the median side of
+// the square red blobs among `signs` on `box` (fire-safety signs; the green blobs among them
+// are arrowheads and route stubs as often as signs), or `fallback` without any.
+double PrintedSignSide(const cv::Mat1b& signs, const cv::Mat3b& hsv, const cv::Rect& box, double s, double fallback) {
+  cv::Mat1i lab, st;
+  cv::Mat cen;
+  const int n = cv::connectedComponentsWithStats(signs(box), lab, st, cen, 8, CV_32S);
+  std::vector<int> sides;
+  for (int k = 1; k < n; ++k) {
+    const int w = st(k, cv::CC_STAT_WIDTH), h = st(k, cv::CC_STAT_HEIGHT);
+    if (std::min(w, h) < 0.75 * std::max(w, h) || std::max(w, h) < 0.4 * s) continue;
+    const int x0 = st(k, cv::CC_STAT_LEFT), y0 = st(k, cv::CC_STAT_TOP);
+    int red = 0;
+    for (int y = y0; y < y0 + h; ++y)
+      for (int x = x0; x < x0 + w; ++x)
+        if (lab(y, x) == k) {
+          const int hue = hsv(box.y + y, box.x + x)[0];
+          red += hue < 10 || hue > 170;
+        }
+    if (2 * red > st(k, cv::CC_STAT_AREA)) sides.push_back(std::max(w, h));
+  }
+  if (sides.empty()) return fallback;
+  std::nth_element(sides.begin(), sides.begin() + long(sides.size() / 2), sides.end());
+  return sides[sides.size() / 2];
+}
+
+// The green signs on `box` (the exit signs, ISO 7010 E001/E002, and the first-aid ones): the
+// green of the colour mask, its breaks in the blur closed (a quarter of a sign's side) and
+// what it encloses filled (the pictogram's white), opened by a third of a sign's side so that
+// route lines and small arrowheads go; an arrowhead pointing at a sign may stay one blob with it.
+cv::Mat1b GreenSignCores(const cv::Mat3b& hsv, const cv::Mat1b& colour, const cv::Rect& box, double sign_side) {
+  cv::Mat1b green;
+  cv::inRange(hsv(box), cv::Scalar(35, 0, 0), cv::Scalar(90, 255, 255), green);  // hue only: the mask says signal colour
+  green &= colour(box);
+  const int close_px = std::max(3, int(std::lround(0.25 * sign_side))) | 1;
+  cv::morphologyEx(green, green, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(close_px, close_px)));
+  cv::Mat1b holes;
+  cv::copyMakeBorder(~green, holes, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::floodFill(holes, cv::Point(0, 0), cv::Scalar(0));
+  green |= holes(cv::Rect(1, 1, green.cols, green.rows));
+  const int open_px = std::max(3, int(std::lround(0.35 * sign_side))) | 1;
+  cv::morphologyEx(green, green, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(open_px, open_px)));
+  return green;
+}
+
 // Calls f(y, x0, x1) for every span [x0, x1) of set pixels along each row of `mask`.
 template <class F>
 void RowSpans(const cv::Mat1b& mask, F&& f) {
@@ -2677,6 +2722,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (!dup) kept.push_back(d);
     }
     int beneath_signs = 0, palest = 0;  // doors inferred (every room has one), for the report
+    int exits_beneath_signs = 0;
     // Every room has a door. A room left with none, whose wall to a corridor a sign hangs over,
     // has it beneath the sign (hung over the door, it hides the whole gap, and the wall filled
     // through it closes the room): there, on the wall between the two, where the sign's
@@ -2691,6 +2737,65 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
     }
     const int reach = std::max(2, int(std::lround(0.5 * s)));
+    {
+      // An exit sign hung over the outer wall hides its exit: the gap is covered and the wall
+      // closed beneath it (seeds 41-80: 53 exit signs hang over the outer wall, each over an
+      // exit, and 31 of those exits were missed). A green sign (GreenSignCores; on the route
+      // line it is one colour blob with the line, and so none of SignBlobs') that reaches out
+      // of the building, no exit found within its size: the exit is under its part at the
+      // wall (within 0.6 of a sign's side of the outside), between the space and the outside
+      // nearest that part's middle, into that space. (A sign inside the building, the
+      // first-aid one, reaches nowhere out.)
+      const double sign_side = PrintedSignSide(signs, e.hsv, Padded(pr.box, 4, sl.size()), s, 1.0 * s);
+      // (Hung over the outer wall, a sign stands out of the plan's box by most of itself.)
+      const cv::Rect box = Padded(pr.box, 4 + int(std::lround(1.5 * sign_side)), sl.size());
+      cv::Mat1i gl, gs;
+      cv::Mat gc;
+      const int gn = cv::connectedComponentsWithStats(GreenSignCores(e.hsv, e.colour, box, sign_side), gl, gs, gc, 8, CV_32S);
+      for (int k = 1; k < gn; ++k) {
+        const cv::Rect r = cv::Rect(gs(k, cv::CC_STAT_LEFT), gs(k, cv::CC_STAT_TOP), gs(k, cv::CC_STAT_WIDTH),
+                                    gs(k, cv::CC_STAT_HEIGHT)) + box.tl();
+        const double side = std::max(r.width, r.height);
+        if (std::min(r.width, r.height) < 0.4 * sign_side || side > 2.5 * sign_side) continue;
+        cv::Mat1f to_out;
+        cv::distanceTransform(fp.inside(r), to_out, cv::DIST_L2, cv::DIST_MASK_3);
+        double sx = 0, sy = 0, at_wall = 0;
+        bool out_of_building = false;
+        for (int y = 0; y < r.height; ++y)
+          for (int x = 0; x < r.width; ++x)
+            if (gl(r.y - box.y + y, r.x - box.x + x) == k && to_out(y, x) <= 0.6 * sign_side) {
+              sx += x, sy += y, ++at_wall;
+              out_of_building = out_of_building || to_out(y, x) == 0;
+            }
+        if (!out_of_building) continue;
+        const cv::Point2d c(r.x + sx / at_wall, r.y + sy / at_wall);
+        if (std::any_of(kept.begin(), kept.end(), [&](const FloorPlanPx::DoorPx& d) { return d.exit && cv::norm(d.centre - c) < side + 0.5 * s; }))
+          continue;
+        const cv::Rect near = Padded(r, reach, sl.size());
+        std::pair<double, cv::Point2d> in{1e18, {}}, out{1e18, {}};
+        int space = -1;
+        for (int y = near.y; y < near.br().y; ++y)
+          for (int x = near.x; x < near.br().x; ++x) {
+            const double d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
+            if (!fp.inside(y, x)) {
+              if (d2 < out.first) out = {d2, cv::Point2d(x, y)};
+            } else if (sl(y, x) > 0 && space_of[size_t(sl(y, x))] >= 0 && d2 < in.first) {
+              in = {d2, cv::Point2d(x, y)};
+              space = space_of[size_t(sl(y, x))];
+            }
+          }
+        if (space < 0 || out.first > 1e17 || cv::norm(in.second - out.second) > side + 0.5 * s) continue;
+        FloorPlanPx::DoorPx d;
+        d.centre = 0.5 * (in.second + out.second);
+        d.width_px = 0.9 * s;
+        d.space_a = space;
+        d.exit = true;
+        d.confidence = 0.4;
+        kept.push_back(d);
+        ++doors_of[size_t(space)];
+        ++exits_beneath_signs;
+      }
+    }
     {
       // The signs on the plan's box only (the rest of the sheet holds the legend's).
       const cv::Rect plan = pr.box & cv::Rect(0, 0, sl.cols, sl.rows);
@@ -2873,11 +2978,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         if (!added) break;
       }
     }
-    if (report && beneath_signs + palest > 0)
+    if (report && beneath_signs + palest + exits_beneath_signs > 0)
       report->Add(Code::kPlanDoorsInferred, Severity::kInfo, "doors", "",
-                  std::to_string(beneath_signs + palest) + " door(s) inferred where none showed: " + std::to_string(beneath_signs) +
-                      " of rooms beneath a sign on their wall to a corridor (confidence 0.4), " + std::to_string(palest) +
-                      " where the wall to a corridor (or beyond spaces no exit is reached from) is palest (0.2)");
+                  std::to_string(beneath_signs + palest + exits_beneath_signs) + " door(s) inferred where none showed: " +
+                      std::to_string(exits_beneath_signs) + " exit(s) beneath an exit sign on the outer wall (confidence 0.4), " +
+                      std::to_string(beneath_signs) + " of rooms beneath a sign on their wall to a corridor (0.4), " +
+                      std::to_string(palest) + " where the wall to a corridor (or beyond spaces no exit is reached from) is palest (0.2)");
     std::sort(kept.begin(), kept.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
       return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
     });

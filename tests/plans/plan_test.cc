@@ -955,6 +955,38 @@ TEST(PlanStages, ARoomWhoseDoorASignHidesWhollyHasItBeneathTheSign) {
   EXPECT_EQ(fp.doors.size(), 2u);
 }
 
+TEST(PlanStages, AnExitSignOnTheOuterWallHidesAnExit) {
+  // 40 px/m. A 2.5 m corridor over two rooms; its exit, 1 m wide in the left outer wall, is
+  // covered by an exit sign hung over it (a green square, its pictogram white, the escape
+  // route's arrow pointing into it along the corridor). No gap shows: the exit is beneath the
+  // sign. A first-aid sign (green too) hung inside the right room makes none.
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0), green(60, 160, 30), white(250, 250, 250);
+  cv::line(img, cv::Point(100, 200), cv::Point(900, 200), k, 5);    // the corridor's wall,
+  cv::line(img, cv::Point(940, 200), cv::Point(1100, 200), k, 5);   // the right room's 1 m door in it
+  cv::line(img, cv::Point(300, 200), cv::Point(300, 600), k, 5);    // between the two rooms
+  cv::line(img, cv::Point(275, 130), cv::Point(1000, 130), green, 6);  // the escape route,
+  const std::vector<cv::Point> head = {{120, 130}, {160, 112}, {160, 148}};
+  cv::line(img, cv::Point(160, 130), cv::Point(275, 130), green, 6);
+  cv::fillConvexPoly(img, head, green);                                 // its arrow at the exit
+  cv::rectangle(img, cv::Rect(80, 110, 40, 40), green, cv::FILLED);    // the exit sign over the wall,
+  cv::rectangle(img, cv::Rect(90, 116, 10, 28), white, cv::FILLED);    // its pictogram
+  cv::rectangle(img, cv::Rect(104, 120, 8, 20), white, cv::FILLED);
+  cv::rectangle(img, cv::Rect(700, 400, 40, 40), green, cv::FILLED);   // a first-aid sign in a room
+  cv::rectangle(img, cv::Rect(716, 406, 8, 28), white, cv::FILLED);
+  cv::rectangle(img, cv::Rect(706, 416, 28, 8), white, cv::FILLED);
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+  ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
+  int exits = 0, here = 0;
+  for (const auto& d : fp.doors) {
+    if (!d.exit) continue;
+    ++exits;
+    here += std::abs(d.centre.x - 100) < 12 && std::abs(d.centre.y - 130) < 12;
+  }
+  EXPECT_EQ(here, 1) << "the exit beneath the sign, in the outer wall";
+  EXPECT_EQ(exits, 1);
+}
+
 TEST(PlanStages, ASignWhosePictogramOpensToItsRimHidesTheCorner) {
   // As above, but the sign's pictogram is a white disc that opens wide to the sign's rim (a
   // hose reel): its red is a ring open on one side, which no sealing closes. The sign is
