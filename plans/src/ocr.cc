@@ -141,11 +141,14 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
     // A separator lost in the blur ("A217" for "A-217").
     for (size_t j = 0; f.empty() && j < len && r.size() + 1 == len; ++j)
       if (scheme[j] != '9' && scheme[j] != 'A') f = fit(r.substr(0, j) + scheme[j] + r.substr(j));
-    // A leading letter or field every other read shares, not read ("04" for "E04").
+    // A leading letter or field nearly every other read shares, not read ("04" for "E04"): 85
+    // in a hundred of the scheme's reads (at nine in ten, two leading E's of 19 read as C and
+    // L left a plan's 13 two-digit reads out, world 230; seeds 1-80 ref accuracy 0.354 ->
+    // 0.357, 201-240 0.322 -> 0.327).
     for (size_t k = 1; f.empty() && k <= 2 && r.size() + k == len; ++k) {
       std::string head;
       for (size_t i = 0; i < k; ++i)
-        if (const char c = constant(i, 0.9)) head += c;
+        if (const char c = constant(i, 0.85)) head += c;
       if (head.size() == k) f = fit(head + r);
     }
     if (!f.empty() && f != r) r = f, ++changed;

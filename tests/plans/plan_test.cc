@@ -286,6 +286,13 @@ TEST(PlanStages, RoomNumbersAreFittedToThePlansNumberingScheme) {
   EXPECT_EQ(plans::FitToNumberingScheme(&lost, &scheme), 4);
   EXPECT_EQ(scheme, "A99");
   EXPECT_EQ(lost, (std::vector<std::string>{"E01", "E02", "E03", "E04", "E05", "E06", "E07"}));
+  // The leading letter lost on two reads, where two of the 19 that kept it read it as another
+  // (seed 230: at nine in ten needed, 17 of 19, the lost letters were not put back).
+  std::vector<std::string> blurred = {"E01", "E02", "E03", "E04", "E05", "E06", "E07", "E08", "E09", "E10", "E11",
+                                      "E12", "E13", "E14", "E15", "E16", "E17", "C26", "L09", "37", "31"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&blurred), 2);
+  EXPECT_EQ(blurred[19], "E37");
+  EXPECT_EQ(blurred[20], "E31");
   // No scheme most reads share: nothing changes.
   std::vector<std::string> mixed = {"A-1", "2.04", "E17", "8-206"};
   EXPECT_EQ(plans::FitToNumberingScheme(&mixed), 0);
