@@ -2737,15 +2737,28 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
     }
     const int reach = std::max(2, int(std::lround(0.5 * s)));
+    // A door inferred beneath a sign: across the wall between a (in space_a) and b (in
+    // space_b; outside where -1, an exit), a common door's width wide.
+    auto beneath_sign = [&](const cv::Point2d& a, const cv::Point2d& b, int space_a, int space_b) {
+      FloorPlanPx::DoorPx d;
+      d.centre = 0.5 * (a + b);
+      d.width_px = 0.9 * s;
+      d.space_a = space_a;
+      d.space_b = space_b;
+      d.exit = space_b < 0;
+      d.confidence = 0.4;
+      kept.push_back(d);
+      ++doors_of[size_t(space_a)];
+    };
     {
       // An exit sign hung over the outer wall hides its exit: the gap is covered and the wall
       // closed beneath it (seeds 41-80: 53 exit signs hang over the outer wall, each over an
       // exit, and 31 of those exits were missed). A green sign (GreenSignCores; on the route
-      // line it is one colour blob with the line, and so none of SignBlobs') that reaches out
-      // of the building, no exit found within its size: the exit is under its part at the
-      // wall (within 0.6 of a sign's side of the outside), between the space and the outside
-      // nearest that part's middle, into that space. (A sign inside the building, the
-      // first-aid one, reaches nowhere out.)
+      // line it is one colour blob with the line, and so none of SignBlobs'), 0.4-2.5 of the
+      // plan's sign side across, that reaches out of the building, no exit found within its
+      // size: the exit is under its part at the wall (within 0.6 of a sign's side of the
+      // outside), between the space and the outside nearest that part's middle, into that
+      // space. (A sign inside the building, the first-aid one, reaches nowhere out.)
       const double sign_side = PrintedSignSide(signs, e.hsv, Padded(pr.box, 4, sl.size()), s, 1.0 * s);
       // (Hung over the outer wall, a sign stands out of the plan's box by most of itself.)
       const cv::Rect box = Padded(pr.box, 4 + int(std::lround(1.5 * sign_side)), sl.size());
@@ -2785,14 +2798,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             }
           }
         if (space < 0 || out.first > 1e17 || cv::norm(in.second - out.second) > side + 0.5 * s) continue;
-        FloorPlanPx::DoorPx d;
-        d.centre = 0.5 * (in.second + out.second);
-        d.width_px = 0.9 * s;
-        d.space_a = space;
-        d.exit = true;
-        d.confidence = 0.4;
-        kept.push_back(d);
-        ++doors_of[size_t(space)];
+        beneath_sign(in.second, out.second, space, -1);
         ++exits_beneath_signs;
       }
     }
@@ -2831,14 +2837,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
           if (corridor < 0) continue;
           const cv::Point2d a = rn.second, b = nearest[corridor].second;
           if (cv::norm(a - b) > 1.0 * s) continue;  // not across one wall
-          FloorPlanPx::DoorPx d;
-          d.centre = 0.5 * (a + b);
-          d.width_px = 0.9 * s;
-          d.space_a = room;
-          d.space_b = corridor;
-          d.confidence = 0.4;
-          kept.push_back(d);
-          ++doors_of[size_t(room)];
+          beneath_sign(a, b, room, corridor);
           ++beneath_signs;
         }
       }
