@@ -125,6 +125,11 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
           const auto it = seen[i].find(*c);
           if (it != seen[i].end() && it->second > n_best) n_best = it->second, best = *c;
         }
+        // None of them read there: a wing's letter next after one that is (wings are lettered
+        // in order; a B wing read 8 or 5 on all its labels beside an A wing, world 236).
+        // (Seeds 1-80 ref accuracy 0.357 -> 0.358, 201-240 0.327 -> 0.332; no world lost.)
+        for (const char* c = LettersFor(r[i]); !best && *c; ++c)
+          if (*c > 'A' && seen[i].count(char(*c - 1))) best = *c;
         if (!best) return {};
         r[i] = best;
       } else if (want != '9' && want != 'A' && r[i] != want) {

@@ -293,6 +293,11 @@ TEST(PlanStages, RoomNumbersAreFittedToThePlansNumberingScheme) {
   EXPECT_EQ(plans::FitToNumberingScheme(&blurred), 2);
   EXPECT_EQ(blurred[19], "E37");
   EXPECT_EQ(blurred[20], "E31");
+  // A B wing whose letter was read as 8 or 5 on all its labels, beside an A wing: the letter
+  // next after A. A 0 there is no wing's letter (O does not follow a letter read).
+  std::vector<std::string> wing_b = {"A-001", "A-002", "A-003", "A-004", "8-001", "5-002", "0-003"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&wing_b), 2);
+  EXPECT_EQ(wing_b, (std::vector<std::string>{"A-001", "A-002", "A-003", "A-004", "B-001", "B-002", "0-003"}));
   // No scheme most reads share: nothing changes.
   std::vector<std::string> mixed = {"A-1", "2.04", "E17", "8-206"};
   EXPECT_EQ(plans::FitToNumberingScheme(&mixed), 0);
