@@ -40,8 +40,10 @@ namespace indoorkit::plans {
 
 namespace {
 // Red among the signal colours (OpenCV hue, 0-180): [0, kRedHueEnd) and [kRedHueStart, 180].
-// The sign search and the you-are-here marker take red alike.
+// The sign search and the you-are-here marker take red alike. Green (the escape routes, the
+// exit signs): [kGreenHueStart, kGreenHueEnd); yellow lies below it, blue above.
 constexpr int kRedHueEnd = 12, kRedHueStart = 160;
+constexpr int kGreenHueStart = 35, kGreenHueEnd = 90;
 
 // r grown by k px on every side, clipped to an image of the given size.
 cv::Rect Padded(const cv::Rect& r, int k, const cv::Size& bounds) {
@@ -454,7 +456,7 @@ cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Mat3b& hsv, int min_satur
       // of its colour below, the neutral paper's hue means nothing.
       if (!c[x] || h[x][1] < min_saturation) continue;
       const int hu = h[x][0];
-      o[x] = hu < kRedHueEnd || hu >= kRedHueStart ? 1 : hu < 35 ? 2 : hu < 90 ? 3 : 4;
+      o[x] = hu < kRedHueEnd || hu >= kRedHueStart ? 1 : hu < kGreenHueStart ? 2 : hu < kGreenHueEnd ? 3 : 4;
     }
   }
   // Signs are printed at a size on paper, not in metres: on a plan drawn small a sign
@@ -561,14 +563,13 @@ cv::Mat1b BridgeAlongRows(const cv::Mat1b& runs, const cv::Mat1b& signs, const c
 }
 
 // The side safety signs are printed at on the plan (one size for all): the median side of
-// the square red blobs among `signs` on `box` (fire-safety signs; the green blobs among them
-// are arrowheads and route stubs as often as signs), or `fallback` without any.
-double PrintedSignSide(const cv::Mat1b& signs, const cv::Mat3b& hsv, const cv::Rect& box, double s, double fallback) {
-  cv::Mat1i lab, st;
-  cv::Mat cen;
-  const int n = cv::connectedComponentsWithStats(signs(box), lab, st, cen, 8, CV_32S);
+// the square red blobs among the sign components `lab`/`st` (labelled on the crop at `at`;
+// fire-safety signs: the green blobs among them are arrowheads and route stubs as often as
+// signs), or `fallback` without any.
+double PrintedSignSide(const cv::Mat1i& lab, const cv::Mat1i& st, const cv::Point& at, const cv::Mat3b& hsv, double s,
+                       double fallback) {
   std::vector<int> sides;
-  for (int k = 1; k < n; ++k) {
+  for (int k = 1; k < st.rows; ++k) {
     const int w = st(k, cv::CC_STAT_WIDTH), h = st(k, cv::CC_STAT_HEIGHT);
     if (std::min(w, h) < 0.75 * std::max(w, h) || std::max(w, h) < 0.4 * s) continue;
     const int x0 = st(k, cv::CC_STAT_LEFT), y0 = st(k, cv::CC_STAT_TOP);
@@ -576,7 +577,7 @@ double PrintedSignSide(const cv::Mat1b& signs, const cv::Mat3b& hsv, const cv::R
     for (int y = y0; y < y0 + h; ++y)
       for (int x = x0; x < x0 + w; ++x)
         if (lab(y, x) == k) {
-          const int hue = hsv(box.y + y, box.x + x)[0];
+          const int hue = hsv(at.y + y, at.x + x)[0];
           red += hue < 10 || hue > 170;
         }
     if (2 * red > st(k, cv::CC_STAT_AREA)) sides.push_back(std::max(w, h));
@@ -592,7 +593,7 @@ double PrintedSignSide(const cv::Mat1b& signs, const cv::Mat3b& hsv, const cv::R
 // route lines and small arrowheads go; an arrowhead pointing at a sign may stay one blob with it.
 cv::Mat1b GreenSignCores(const cv::Mat3b& hsv, const cv::Mat1b& colour, const cv::Rect& box, double sign_side) {
   cv::Mat1b green;
-  cv::inRange(hsv(box), cv::Scalar(35, 0, 0), cv::Scalar(90, 255, 255), green);  // hue only: the mask says signal colour
+  cv::inRange(hsv(box), cv::Scalar(kGreenHueStart, 0, 0), cv::Scalar(kGreenHueEnd, 255, 255), green);  // hue only: the mask says signal colour
   green &= colour(box);
   const int close_px = std::max(3, int(std::lround(0.25 * sign_side))) | 1;
   cv::morphologyEx(green, green, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(close_px, close_px)));
@@ -2737,6 +2738,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (d.space_b >= 0) ++doors_of[size_t(d.space_b)];
     }
     const int reach = std::max(2, int(std::lround(0.5 * s)));
+    // The signs on the plan's box only (the rest of the sheet holds the legend's), labelled
+    // once for the rules below.
+    const cv::Rect plan = pr.box & cv::Rect(0, 0, sl.cols, sl.rows);
+    cv::Mat1i bl, bs;
+    cv::Mat bc;
+    const int bn = cv::connectedComponentsWithStats(signs(plan), bl, bs, bc, 8, CV_32S);
     // A door inferred beneath a sign: across the wall between a (in space_a) and b (in
     // space_b; outside where -1, an exit), a common door's width wide.
     auto beneath_sign = [&](const cv::Point2d& a, const cv::Point2d& b, int space_a, int space_b) {
@@ -2759,7 +2766,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // size: the exit is under its part at the wall (within 0.6 of a sign's side of the
       // outside), between the space and the outside nearest that part's middle, into that
       // space. (A sign inside the building, the first-aid one, reaches nowhere out.)
-      const double sign_side = PrintedSignSide(signs, e.hsv, Padded(pr.box, 4, sl.size()), s, 1.0 * s);
+      const double sign_side = PrintedSignSide(bl, bs, plan.tl(), e.hsv, s, 1.0 * s);
       // (Hung over the outer wall, a sign stands out of the plan's box by most of itself.)
       const cv::Rect box = Padded(pr.box, 4 + int(std::lround(1.5 * sign_side)), sl.size());
       cv::Mat1i gl, gs;
@@ -2803,11 +2810,6 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       }
     }
     {
-      // The signs on the plan's box only (the rest of the sheet holds the legend's).
-      const cv::Rect plan = pr.box & cv::Rect(0, 0, sl.cols, sl.rows);
-      cv::Mat1i bl, bs;
-      cv::Mat bc;
-      const int bn = cv::connectedComponentsWithStats(signs(plan), bl, bs, bc, 8, CV_32S);
       for (int k = 1; k < bn; ++k) {
         const cv::Rect r = cv::Rect(bs(k, cv::CC_STAT_LEFT), bs(k, cv::CC_STAT_TOP), bs(k, cv::CC_STAT_WIDTH),
                                     bs(k, cv::CC_STAT_HEIGHT)) + plan.tl();
@@ -3010,7 +3012,7 @@ std::vector<EscapeRoutePx> ExtractEscapeRoutes(const Enhanced& e, const FloorPla
   std::vector<EscapeRoutePx> out;
   if (e.hsv.empty() || fp.inside.empty() || px_per_m <= 0) return out;
   cv::Mat1b green;
-  cv::inRange(e.hsv, cv::Scalar(35, 90, 60), cv::Scalar(90, 255, 255), green);
+  cv::inRange(e.hsv, cv::Scalar(kGreenHueStart, 90, 60), cv::Scalar(kGreenHueEnd, 255, 255), green);
   green &= e.colour;
   cv::Mat1b inside;
   cv::dilate(fp.inside, inside, cv::Mat(), cv::Point(-1, -1), 2);
