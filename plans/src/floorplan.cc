@@ -2723,7 +2723,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (!dup) kept.push_back(d);
     }
     int beneath_signs = 0, palest = 0;  // doors inferred (every room has one), for the report
-    int exits_beneath_signs = 0;
+    int exits_beneath_signs = 0, exits_moved_beneath_signs = 0;
     // Every room has a door. A room left with none, whose wall to a corridor a sign hangs over,
     // has it beneath the sign (hung over the door, it hides the whole gap, and the wall filled
     // through it closes the room): there, on the wall between the two, where the sign's
@@ -2789,8 +2789,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             }
         if (!out_of_building) continue;
         const cv::Point2d c(r.x + sx / at_wall, r.y + sy / at_wall);
-        if (std::any_of(kept.begin(), kept.end(), [&](const FloorPlanPx::DoorPx& d) { return d.exit && cv::norm(d.centre - c) < side + 0.5 * s; }))
-          continue;
+        // An exit the gaps gave within the sign's size: the part of its gap the sign leaves
+        // showing (a sign hung over the exit hides most of it), so its centre is off by up to
+        // the sign's half side; it is moved beneath the sign, on the same space's wall.
+        int found = -1;
+        for (size_t i = 0; i < kept.size(); ++i)
+          if (kept[i].exit && cv::norm(kept[i].centre - c) < side + 0.5 * s &&
+              (found < 0 || cv::norm(kept[i].centre - c) < cv::norm(kept[size_t(found)].centre - c)))
+            found = int(i);
         const cv::Rect near = Padded(r, reach, sl.size());
         std::pair<double, cv::Point2d> in{1e18, {}}, out{1e18, {}};
         int space = -1;
@@ -2805,6 +2811,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             }
           }
         if (space < 0 || out.first > 1e17 || cv::norm(in.second - out.second) > side + 0.5 * s) continue;
+        if (found >= 0) {
+          FloorPlanPx::DoorPx& d = kept[size_t(found)];
+          if (d.space_a == space && cv::norm(d.centre - 0.5 * (in.second + out.second)) > 0.25 * s) {
+            d.centre = 0.5 * (in.second + out.second);
+            ++exits_moved_beneath_signs;
+          }
+          continue;
+        }
         beneath_sign(in.second, out.second, space, -1);
         ++exits_beneath_signs;
       }
@@ -2985,6 +2999,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
                       std::to_string(exits_beneath_signs) + " exit(s) beneath an exit sign on the outer wall (confidence 0.4), " +
                       std::to_string(beneath_signs) + " of rooms beneath a sign on their wall to a corridor (0.4), " +
                       std::to_string(palest) + " where the wall to a corridor (or beyond spaces no exit is reached from) is palest (0.2)");
+    if (report && exits_moved_beneath_signs > 0)
+      report->Add(Code::kPlanExitsMoved, Severity::kInfo, "doors", "",
+                  std::to_string(exits_moved_beneath_signs) +
+                      " exit(s) found beside an exit sign hung over the outer wall moved beneath it (the sign hides most of the gap)");
     std::sort(kept.begin(), kept.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
       return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
     });

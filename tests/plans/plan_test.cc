@@ -999,6 +999,42 @@ TEST(PlanStages, AnExitSignOnTheOuterWallHidesAnExit) {
   EXPECT_EQ(exits, 1);
 }
 
+TEST(PlanStages, AnExitFoundBesideAnExitSignIsMovedBeneathIt) {
+  // 40 px/m. A 2.3 m corridor along the left outer wall, two rooms beside it; the escape route
+  // runs down the corridor to the exit in the bottom wall, which an exit sign hung over the
+  // wall hides. A window just above the corner is a gap in the left wall that the route's arrow
+  // beside it makes an exit; the exit sign's exit is the one beneath the sign: it is moved
+  // there (PLAN_EXITS_MOVED), and there is one exit, not two.
+  cv::Mat3b img = Building40();
+  const cv::Scalar k(0, 0, 0), green(60, 160, 30), white(250, 250, 250);
+  cv::rectangle(img, cv::Rect(90, 530, 20, 44), white, cv::FILLED);   // the window's gap
+  cv::line(img, cv::Point(200, 100), cv::Point(200, 300), k, 5);      // the corridor's wall,
+  cv::line(img, cv::Point(200, 340), cv::Point(200, 600), k, 5);      // the room's 1 m door in it
+  cv::line(img, cv::Point(200, 200), cv::Point(1100, 200), k, 5);     // a room above the room
+  cv::line(img, cv::Point(135, 150), cv::Point(135, 540), green, 6);  // the escape route,
+  const std::vector<cv::Point> head = {{135, 580}, {117, 540}, {153, 540}};
+  cv::fillConvexPoly(img, head, green);                                 // its arrow at the exit
+  cv::rectangle(img, cv::Rect(115, 580, 40, 40), green, cv::FILLED);   // the exit sign over the wall,
+  cv::rectangle(img, cv::Rect(121, 590, 10, 24), white, cv::FILLED);   // its pictogram
+  cv::rectangle(img, cv::Rect(135, 592, 8, 20), white, cv::FILLED);
+  const ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report report;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &report);
+  ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
+  int exits = 0, here = 0;
+  for (const auto& d : fp.doors) {
+    if (!d.exit) continue;
+    ++exits;
+    here += std::abs(d.centre.x - 135) < 12 && std::abs(d.centre.y - 600) < 12;
+  }
+  EXPECT_EQ(here, 1) << "the exit beneath the sign, in the bottom wall";
+  EXPECT_EQ(exits, 1);
+  bool moved = false;
+  for (const auto& f : report.findings()) moved = moved || f.code == Code::kPlanExitsMoved;
+  EXPECT_TRUE(moved);
+}
+
 TEST(PlanStages, ASignWhosePictogramOpensToItsRimHidesTheCorner) {
   // As above, but the sign's pictogram is a white disc that opens wide to the sign's rim (a
   // hose reel): its red is a ring open on one side, which no sealing closes. The sign is

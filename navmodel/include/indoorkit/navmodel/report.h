@@ -94,6 +94,7 @@ enum class Code : int {
   kPlanDoorsInferred = 1423,
   kPlanElevators = 1424,
   kPlanCorridorsJoined = 1425,
+  kPlanExitsMoved = 1426,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
