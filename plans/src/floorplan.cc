@@ -1441,16 +1441,13 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
     cv::Rect box;
     double fill;
     bool square_sign;
-    cv::Point centre;  // of the largest inscribed circle
-    double inscribed;  // its radius
+    bool dotted;         // a small round white dot deep in its red (a ring, a pin)
+    cv::Point2d centre;  // the dot's, else that of the largest inscribed circle
+    double inscribed;    // the red's depth there (the circle's radius)
     int label;
   };
-  std::vector<Blob> blobs;
-  for (int i = 1; i < rn; ++i) {
-    const int a = rs(i, cv::CC_STAT_AREA);
+  auto measure = [&](int i) {
     const int w = rs(i, cv::CC_STAT_WIDTH), h = rs(i, cv::CC_STAT_HEIGHT);
-    // (Up to 5 m: a marker drawn touching a sign is one blob with it.)
-    if (a < 0.04 * s * s || w > 5 * s || h > 5 * s) continue;
     const cv::Rect box(rs(i, cv::CC_STAT_LEFT), rs(i, cv::CC_STAT_TOP), w, h);
     cv::Mat1b m = rl(box) == i;
     // A square sign's convex hull is its box, whatever its pictogram leaves of the red
@@ -1466,9 +1463,14 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
       hull_fill = (cv::contourArea(hull) + 0.5 * cv::arcLength(hull, true)) / (w * h);
     }
     const bool square_sign = w > 6 && h > 6 && hull_fill > 0.85;
+    // Fill the white centre dot (small and round; a pictogram is neither): the marker's
+    // centre is then the centre of the largest inscribed circle.
+    struct Dot {
+      cv::Point2d at;
+      double radius;
+    };
+    std::vector<Dot> dots;
     {
-      // Fill the white centre dot (small and round; a pictogram is neither): the marker's
-      // centre is then the centre of the largest inscribed circle.
       std::vector<std::vector<cv::Point>> cs;
       std::vector<cv::Vec4i> hier;
       cv::Mat1b tmp = m.clone();
@@ -1476,8 +1478,14 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
       for (size_t c = 0; c < cs.size(); ++c) {
         if (hier[c][3] < 0) continue;
         const double ha = cv::contourArea(cs[c]), hp = cv::arcLength(cs[c], true);
-        if (ha < M_PI * 0.16 * s * s && hp > 0 && 4 * M_PI * ha / (hp * hp) > 0.6)
+        const double roundness = hp > 0 ? 4 * M_PI * ha / (hp * hp) : 0;
+        if (ha < M_PI * 0.16 * s * s && roundness > 0.6) {
           cv::drawContours(m, cs, int(c), 255, cv::FILLED);
+          // (A dot is round; an extinguisher's pictogram, a hole in its sign where a route
+          // line crosses the sign's rim, is 0.61-0.66 round, the markers' dots 0.80-0.90.)
+          const cv::Moments mo = cv::moments(cs[c]);
+          if (roundness > 0.75 && mo.m00 > 0) dots.push_back({{mo.m10 / mo.m00, mo.m01 / mo.m00}, std::sqrt(ha / M_PI)});
+        }
       }
     }
     // (Padded with paper: the transform takes what lies beyond the image for red.)
@@ -1489,11 +1497,48 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
     double inscribed = 0;
     cv::minMaxLoc(mdt, nullptr, &inscribed, nullptr, &at);
     at -= cv::Point(1, 1);
+    cv::Point2d centre(box.tl() + at);
+    // A marker's dot lies deep in its red (a ring round it half as thick as the dot at
+    // least: a pin's disc, a ring), and is the marker's centre; the blob's widest red may be
+    // a sign the marker touches. The deepest such dot counts.
+    double dot_depth = 0;
+    for (const Dot& d : dots) {
+      const cv::Point q(int(std::lround(d.at.x)) + 1, int(std::lround(d.at.y)) + 1);
+      if (q.x < 0 || q.y < 0 || q.x >= mdt.cols || q.y >= mdt.rows) continue;
+      const double depth = mdt(q);
+      if (depth >= 1.5 * d.radius && depth > dot_depth) {
+        dot_depth = depth;
+        centre = cv::Point2d(box.tl()) + d.at;
+      }
+    }
     // (The share of its box that is red: a disc 0.785, a pin less; a blob filling its box
     // more than 0.82 is a solid patch, no marker.)
-    blobs.push_back({box, double(a) / (w * h), square_sign, box.tl() + at, inscribed, i});
+    return Blob{box, double(rs(i, cv::CC_STAT_AREA)) / (w * h), square_sign, dot_depth > 0, centre,
+                dot_depth > 0 ? dot_depth : inscribed, i};
+  };
+  std::vector<Blob> blobs;
+  std::vector<int> larger;  // over 5 m across, measured once the signs' side is known
+  for (int i = 1; i < rn; ++i) {
+    if (rs(i, cv::CC_STAT_AREA) < 0.04 * s * s) continue;
+    if (std::max(rs(i, cv::CC_STAT_WIDTH), rs(i, cv::CC_STAT_HEIGHT)) > 5 * s)
+      larger.push_back(i);
+    else
+      blobs.push_back(measure(i));
   }
-  double best = 0;
+  // A marker drawn touching a sign is one blob with it: up to 5 m across, or five of the
+  // plan's sign sides where its signs are printed larger than a metre (the signs keep their
+  // size on the sheet, and on a plan drawn at 9-12 px/m a sign is 2 m: seed 73's marker, one
+  // blob with the two signs beside it and a red line, was 9 m across and went unseen).
+  std::vector<int> sides;
+  for (const Blob& b : blobs)
+    if (b.square_sign) sides.push_back(std::max(b.box.width, b.box.height));
+  if (!sides.empty()) {
+    std::nth_element(sides.begin(), sides.begin() + sides.size() / 2, sides.end());
+    const double limit = 5.0 * sides[sides.size() / 2];
+    for (int i : larger)
+      if (std::max(rs(i, cv::CC_STAT_WIDTH), rs(i, cv::CC_STAT_HEIGHT)) <= limit) blobs.push_back(measure(i));
+  }
+  std::pair<bool, double> best(false, 0.0);
   int label = 0;
   cv::Rect box;
   for (const Blob& b : blobs) {
@@ -1502,12 +1547,15 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
     const cv::Point mid = b.box.tl() + cv::Point(b.box.width / 2, b.box.height / 2);
     if (std::any_of(blobs.begin(), blobs.end(), [&](const Blob& o) { return o.square_sign && o.box.contains(mid); })) continue;
     // The marker is a disc (a pin, a dot): the widest red, where the glyphs of its red
-    // label, as many pixels, are strokes (the largest blob was a word's letters).
-    const double score = b.inscribed;
+    // label, as many pixels, are strokes (the largest blob was a word's letters); first a
+    // disc holding a round white dot (a ring, a pin): a sign whose pictogram reaches its rim,
+    // or that a route line crosses, is no square, and its red bars were as wide as a small
+    // marker's disc (seeds 7, 44, 66).
+    const std::pair<bool, double> score(b.dotted, b.inscribed);
     if (score > best) {
       best = score;
       marker.found = true;
-      marker.centre = cv::Point2d(b.centre);
+      marker.centre = b.centre;
       label = b.label;
       box = b.box;
     }

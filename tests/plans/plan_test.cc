@@ -1419,6 +1419,50 @@ TEST(PlanStages, YouAreHereIsTheRoundMarkerNotASign) {
   }
 }
 
+TEST(PlanStages, YouAreHereIsTheDottedMarkerBesideACutSign) {
+  // An extinguisher sign whose pictogram reaches its rim and whose lower half a route's
+  // arrowhead covers is no square, and its red beside the pictogram is wider than the small
+  // marker's disc; the marker is the red holding a round white dot.
+  cv::Mat3b img = TwoRoomSheet();
+  const cv::Scalar red(30, 30, 220), white(250, 250, 250), green(60, 160, 30);
+  cv::rectangle(img, cv::Rect(400, 300, 70, 70), red, cv::FILLED);
+  cv::rectangle(img, cv::Rect(410, 300, 10, 40), white, cv::FILLED);  // to the rim
+  const std::vector<cv::Point> cut = {{400, 300}, {400, 372}, {472, 372}};
+  cv::fillConvexPoly(img, cut, green);
+  cv::circle(img, cv::Point(700, 670), 12, red, cv::FILLED, cv::LINE_AA);
+  cv::circle(img, cv::Point(700, 670), 5, white, cv::FILLED, cv::LINE_AA);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  ASSERT_TRUE(fp.you_are_here);
+  EXPECT_LT(cv::norm(fp.you_are_here_px - cv::Point2d(700, 670)), 4.0) << fp.you_are_here_px;
+}
+
+TEST(PlanStages, YouAreHereTouchingLargeSignsIsFound) {
+  // Signs keep their size on the sheet: on a plan drawn at few pixels a metre a sign is two
+  // metres, and the marker printed touching two of them is one red blob with them, over 5 m
+  // across. Two more signs of that size stand apart. The marker is found, at its dot.
+  cv::Mat3b img = TwoRoomSheet();
+  const cv::Scalar red(30, 30, 220), white(250, 250, 250);
+  auto sign = [&](int x, int y) {
+    cv::rectangle(img, cv::Rect(x, y, 90, 90), red, cv::FILLED);
+    cv::rectangle(img, cv::Rect(x + 35, y + 15, 20, 60), white, cv::FILLED);
+  };
+  sign(400, 250);
+  sign(1000, 250);
+  sign(556, 496);                                                      // up left of the marker,
+  cv::circle(img, cv::Point(660, 600), 24, red, cv::FILLED, cv::LINE_AA);
+  cv::circle(img, cv::Point(660, 600), 10, white, cv::FILLED, cv::LINE_AA);
+  sign(672, 612);                                                      // and down right of it
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  ASSERT_TRUE(fp.you_are_here);
+  EXPECT_LT(cv::norm(fp.you_are_here_px - cv::Point2d(660, 600)), 4.0) << fp.you_are_here_px;
+}
+
 TEST(PlanStages, EmptyCourtyardIsAHoleOfTheRegion) {
   // A ring of rooms around an empty courtyard: the region's outline has it as a hole.
   cv::Mat3b img(1400, 2400, cv::Vec3b(250, 250, 250));
