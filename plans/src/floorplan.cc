@@ -578,7 +578,7 @@ double PrintedSignSide(const cv::Mat1i& lab, const cv::Mat1i& st, const cv::Poin
       for (int x = x0; x < x0 + w; ++x)
         if (lab(y, x) == k) {
           const int hue = hsv(at.y + y, at.x + x)[0];
-          red += hue < 10 || hue > 170;
+          red += hue < kRedHueEnd || hue >= kRedHueStart;
         }
     if (2 * red > st(k, cv::CC_STAT_AREA)) sides.push_back(std::max(w, h));
   }
