@@ -1084,12 +1084,36 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
           if (qb == labels.size()) continue;
           const cv::Rect& B = labels[qb];
           // Nothing parts them yet: rooms whose partition stands and that a corridor joins
-          // through open doors are one region too, but a wall lies between their labels.
+          // through open doors are one region too, but a wall lies between their labels,
+          // across the labels' row. A stub that ends in the row (what is left of a partition
+          // the photo blurred away: its end within a label's height of the labels) parts
+          // nothing: the labels meet round its end within the row, and the cut carries the
+          // stub on (`stub`: where along the axis it crosses the line between the labels).
+          int stub = -1;
           {
-            bool open = true;
             cv::LineIterator it(cl, centre(qa), centre(qb), 4);
-            for (int t = 0; t < it.count && open; ++t, ++it) open = cl(it.pos()) == id && !cuts(it.pos());
-            if (!open) continue;
+            int b0 = -1, b1 = -1;
+            for (int t = 0; t < it.count; ++t, ++it) {
+              if (cl(it.pos()) == id && !cuts(it.pos())) {
+                if (b0 >= 0) break;
+                continue;
+              }
+              const int along = along_x ? it.pos().x : it.pos().y;
+              if (b0 < 0) b0 = along;
+              b1 = along;
+            }
+            if (b0 >= 0) {
+              const cv::Rect both = A | B;
+              const int lh = std::max(along_x ? A.height : A.width, along_x ? B.height : B.width);
+              cv::Rect row = along_x ? cv::Rect(centre(qa).x, both.y - lh, centre(qb).x - centre(qa).x + 1, both.height + 2 * lh)
+                                     : cv::Rect(both.x - lh, centre(qa).y, both.width + 2 * lh, centre(qb).y - centre(qa).y + 1);
+              row &= cv::Rect(0, 0, cl.cols, cl.rows);
+              cv::Mat1i rl;
+              cv::connectedComponents((cl(row) == id) & ~cuts(row), rl, 4, CV_32S);
+              const int la = rl(centre(qa) - row.tl()), lb = rl(centre(qb) - row.tl());
+              if (la == 0 || la != lb) continue;
+              stub = (b0 + b1) / 2;
+            }
           }
           // Along the axis: between the two labels' boxes; across: the free span through
           // the labels' row.
@@ -1112,6 +1136,23 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
             const int len = *a1 - *a0 + 1;
             return len >= min_run && len <= max_run;
           };
+          if (stub >= 0) {
+            // On the stub's line: from its end (the first free pixel on it beside the
+            // labels' row) on to the wall beyond.
+            const int reach = (along_x ? (A | B).height : (A | B).width) + std::max(along_x ? A.height : A.width, along_x ? B.height : B.width);
+            int from = -1, dir = 0;
+            for (int t = 1; t <= reach && from < 0; ++t)
+              for (const int d : {-1, 1})
+                if (from < 0 && free_at(stub, mid_across + d * t)) from = mid_across + d * t, dir = d;
+            if (from < 0) continue;
+            int to = from;
+            while (free_at(stub, to + dir)) to += dir;
+            const int a0 = std::min(from, to), a1 = std::max(from, to);
+            if (a1 - a0 + 1 < min_run || a1 - a0 + 1 > max_run) continue;
+            for (int t = a0; t <= a1; ++t) cuts(along_x ? t : stub, along_x ? stub : t) = 255;
+            cut_here = true;
+            continue;
+          }
           // Signal colours (a route line along a corridor) are no partition's remains: taken
           // as paper.
           auto px = [&](int along, int across) {

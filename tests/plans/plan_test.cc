@@ -431,6 +431,32 @@ TEST(PlanStages, FaintHairlinePartitionIsAWall) {
   EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 1u);
 }
 
+TEST(PlanStages, ALabelSplitCutsPastAPartitionsStub) {
+  // Two labelled rooms whose partition the photo kept only as a stub from the outer wall: it
+  // crosses the line between the labels and ends just past their row (a label's height).
+  // The labels meet round its end within the row, and the room is cut between them, the
+  // stub's line carried on. A partition that runs on well past the row (an opening 3.7 m
+  // wide below it, as drawn) parts the labels: no cut.
+  for (const int stub_end : {355, 450}) {
+    cv::Mat3b img(700, 1000, cv::Vec3b(245, 245, 245));
+    cv::rectangle(img, cv::Rect(100, 100, 800, 500), cv::Scalar(0, 0, 0), 14);
+    cv::line(img, cv::Point(500, 100), cv::Point(500, stub_end), cv::Scalar(0, 0, 0), 4);
+    cv::putText(img, "A11", cv::Point(230, 360), cv::FONT_HERSHEY_SIMPLEX, 1.5, cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
+    cv::putText(img, "A12", cv::Point(640, 360), cv::FONT_HERSHEY_SIMPLEX, 1.5, cv::Scalar(0, 0, 0), 4, cv::LINE_AA);
+    cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+    const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
+    if (stub_end == 355) {
+      ASSERT_EQ(fp.spaces.size(), 2u) << "cut past the stub";
+      for (const auto& sp : fp.spaces) {
+        const cv::Rect b = cv::boundingRect(sp.rings[0]);
+        EXPECT_TRUE(b.br().x < 510 || b.x > 490) << "the cut on the stub's line: " << b;
+      }
+    } else {
+      EXPECT_EQ(fp.spaces.size(), 1u) << "the partition parts the labels";
+    }
+  }
+}
+
 TEST(PlanStages, BlockOfRoomsInsideARingCorridorKeepsItsWalls) {
   // Two rooms drawn as a block inside a ring corridor 7.5 m wide (20 px/m): the block is an
   // ink structure of its own, not joined to the outer walls by the region's closing. Its
