@@ -1090,6 +1090,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
           // nothing: the labels meet round its end within the row, and the cut carries the
           // stub on (`stub`: where along the axis it crosses the line between the labels).
           int stub = -1;
+          const int lh = std::max(along_x ? A.height : A.width, along_x ? B.height : B.width);  // the labels' height
           {
             cv::LineIterator it(cl, centre(qa), centre(qb), 4);
             int b0 = -1, b1 = -1;
@@ -1104,7 +1105,6 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
             }
             if (b0 >= 0) {
               const cv::Rect both = A | B;
-              const int lh = std::max(along_x ? A.height : A.width, along_x ? B.height : B.width);
               cv::Rect row = along_x ? cv::Rect(centre(qa).x, both.y - lh, centre(qb).x - centre(qa).x + 1, both.height + 2 * lh)
                                      : cv::Rect(both.x - lh, centre(qa).y, both.width + 2 * lh, centre(qb).y - centre(qa).y + 1);
               row &= cv::Rect(0, 0, cl.cols, cl.rows);
@@ -1139,7 +1139,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
           if (stub >= 0) {
             // On the stub's line: from its end (the first free pixel on it beside the
             // labels' row) on to the wall beyond.
-            const int reach = (along_x ? (A | B).height : (A | B).width) + std::max(along_x ? A.height : A.width, along_x ? B.height : B.width);
+            const int reach = (along_x ? (A | B).height : (A | B).width) + lh;
             int from = -1, dir = 0;
             for (int t = 1; t <= reach && from < 0; ++t)
               for (const int d : {-1, 1})
@@ -1504,8 +1504,8 @@ YouAreHerePx FindYouAreHere(const cv::Mat3b& hsv, const cv::Mat1b& inside, int s
       hull_fill = (cv::contourArea(hull) + 0.5 * cv::arcLength(hull, true)) / (w * h);
     }
     const bool square_sign = w > 6 && h > 6 && hull_fill > 0.85;
-    // Fill the white centre dot (small and round; a pictogram is neither): the marker's
-    // centre is then the centre of the largest inscribed circle.
+    // Fill the white centre dot (small and round; a pictogram is neither), so that the
+    // largest inscribed circle is the disc's; the round ones are the dots looked for below.
     struct Dot {
       cv::Point2d at;
       double radius;
@@ -2878,9 +2878,9 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             }
         if (!out_of_building) continue;
         const cv::Point2d c(r.x + sx / at_wall, r.y + sy / at_wall);
-        // An exit the gaps gave within the sign's size: the part of its gap the sign leaves
-        // showing (a sign hung over the exit hides most of it), so its centre is off by up to
-        // the sign's half side; it is moved beneath the sign, on the same space's wall.
+        // An exit the gaps gave within the sign's size but not beneath it (a window beside the
+        // corner that the route's arrow passes, seed 60; the part of the gap the sign leaves
+        // showing) is the sign's exit: it is moved beneath the sign, on the same space's wall.
         int found = -1;
         for (size_t i = 0; i < kept.size(); ++i)
           if (kept[i].exit && cv::norm(kept[i].centre - c) < side + 0.5 * s &&
@@ -3091,7 +3091,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     if (report && exits_moved_beneath_signs > 0)
       report->Add(Code::kPlanExitsMoved, Severity::kInfo, "doors", "",
                   std::to_string(exits_moved_beneath_signs) +
-                      " exit(s) found beside an exit sign hung over the outer wall moved beneath it (the sign hides most of the gap)");
+                      " exit(s) found beside an exit sign hung over the outer wall moved beneath it");
     std::sort(kept.begin(), kept.end(), [](const FloorPlanPx::DoorPx& x, const FloorPlanPx::DoorPx& y) {
       return std::make_pair(x.centre.y, x.centre.x) < std::make_pair(y.centre.y, y.centre.x);
     });
