@@ -815,6 +815,17 @@ cv::Mat3b Building40() {
 }
 const cv::Scalar kSignRed(19, 6, 227);
 
+// The exits found, and how many of them lie within `tol` px of `at` along each axis.
+std::pair<int, int> ExitsAndThoseAt(const plans::FloorPlanPx& fp, const cv::Point2d& at, double tol) {
+  int exits = 0, here = 0;
+  for (const auto& d : fp.doors) {
+    if (!d.exit) continue;
+    ++exits;
+    here += std::abs(d.centre.x - at.x) < tol && std::abs(d.centre.y - at.y) < tol;
+  }
+  return {exits, here};
+}
+
 TEST(PlanStages, ASignHidingACornerClosesTheDoorBesideIt) {
   // 40 px/m. A room in the lower left corner of an L-shaped corridor; its door is in its top
   // wall right beside the corner, and a sign hangs over the corner: the top wall ends at the
@@ -1015,12 +1026,7 @@ TEST(PlanStages, AnExitSignOnTheOuterWallHidesAnExit) {
   cv::rectangle(img, cv::Rect(706, 416, 28, 8), white, cv::FILLED);
   const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
-  int exits = 0, here = 0;
-  for (const auto& d : fp.doors) {
-    if (!d.exit) continue;
-    ++exits;
-    here += std::abs(d.centre.x - 100) < 12 && std::abs(d.centre.y - 130) < 12;
-  }
+  const auto [exits, here] = ExitsAndThoseAt(fp, {100, 130}, 12);
   EXPECT_EQ(here, 1) << "the exit beneath the sign, in the outer wall";
   EXPECT_EQ(exits, 1);
 }
@@ -1048,12 +1054,7 @@ TEST(PlanStages, AnExitFoundBesideAnExitSignIsMovedBeneathIt) {
   Report report;
   const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &report);
   ASSERT_EQ(fp.spaces.size(), 3u) << "the corridor and the two rooms";
-  int exits = 0, here = 0;
-  for (const auto& d : fp.doors) {
-    if (!d.exit) continue;
-    ++exits;
-    here += std::abs(d.centre.x - 135) < 12 && std::abs(d.centre.y - 600) < 12;
-  }
+  const auto [exits, here] = ExitsAndThoseAt(fp, {135, 600}, 12);
   EXPECT_EQ(here, 1) << "the exit beneath the sign, in the bottom wall";
   EXPECT_EQ(exits, 1);
   bool moved = false;
@@ -1457,10 +1458,7 @@ TEST(PlanStages, YouAreHereIsTheDottedMarkerBesideACutSign) {
   cv::fillConvexPoly(img, cut, green);
   cv::circle(img, cv::Point(700, 670), 12, red, cv::FILLED, cv::LINE_AA);
   cv::circle(img, cv::Point(700, 670), 5, white, cv::FILLED, cv::LINE_AA);
-  ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(img, opt);
-  Report r;
-  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   ASSERT_TRUE(fp.you_are_here);
   EXPECT_LT(cv::norm(fp.you_are_here_px - cv::Point2d(700, 670)), 4.0) << fp.you_are_here_px;
 }
@@ -1481,10 +1479,7 @@ TEST(PlanStages, YouAreHereTouchingLargeSignsIsFound) {
   cv::circle(img, cv::Point(660, 600), 24, red, cv::FILLED, cv::LINE_AA);
   cv::circle(img, cv::Point(660, 600), 10, white, cv::FILLED, cv::LINE_AA);
   sign(672, 612);                                                      // and down right of it
-  ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(img, opt);
-  Report r;
-  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  const plans::FloorPlanPx fp = ExtractAt(img, 40.0);
   ASSERT_TRUE(fp.you_are_here);
   EXPECT_LT(cv::norm(fp.you_are_here_px - cv::Point2d(660, 600)), 4.0) << fp.you_are_here_px;
 }
