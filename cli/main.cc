@@ -7,6 +7,7 @@
 
 #include "common.h"
 #include "indoorkit/navmodel/error.h"
+#include "indoorkit/plans/plan.h"
 
 #ifndef INDOORKIT_VERSION
 #define INDOORKIT_VERSION "0.0.0"
@@ -16,6 +17,7 @@ using namespace indoorkit;
 using namespace indoorkit::cli;
 
 int main(int argc, char** argv) {
+  KeepPhotoBuffersForReuse();
   const std::vector<Command> commands = {
       {"plan", "Evacuation-plan photo to a georeferenced coarse 3D model (with an OSM footprint)", SetupPlan},
       {"simulate", "Generate a world with known truth: building, plan sheet, photo, OSM neighbourhood", SetupSimulate},

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#if defined(__GLIBC__)  // (defined by any C library header, <cstdlib> here)
+#include <malloc.h>
+#endif
 #include <fstream>
 #include <cmath>
 
@@ -450,6 +453,14 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   j["findings"] = findings;
   res.report_json = j.dump(1) + "\n";
   return res;
+}
+
+void KeepPhotoBuffersForReuse() {
+#if defined(__GLIBC__)
+  // (Setting either parameter also stops glibc's own threshold from moving.)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
 }
 
 }  // namespace indoorkit

@@ -34,6 +34,7 @@ long PeakRssKb() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  KeepPhotoBuffersForReuse();  // as the command-line tool does
   int seeds = 8;
   double mp = 12;
   std::string json_out;

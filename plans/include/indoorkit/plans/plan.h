@@ -113,4 +113,12 @@ struct PlanResult {
 PlanResult RunPlanPipeline(const std::vector<uint8_t>& image_bytes, const std::string& name,
                            const OsmData* osm, const PlanOptions& options, Report* report = nullptr);
 
+/// For the process that runs the pipeline (the command-line tool, the benchmark): keeps the
+/// allocator from giving each freed photo-sized buffer back to the system. The stages make
+/// and drop some hundred full-size images a photo; with glibc's defaults each came back as
+/// fresh pages, zero-filled by the kernel on first touch (page faults were a fifth of a run's
+/// time). With glibc, buffers up to 32 MB are taken from the heap and the heap is not trimmed
+/// below 1 GB; a no-op elsewhere. Outputs are unchanged; call it once, before any work.
+void KeepPhotoBuffersForReuse();
+
 }  // namespace indoorkit
