@@ -78,7 +78,10 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
   // The scheme: the shape most reads have (at least 3, at least 30 % of the room numbers). A
   // read that lost a leading field (Tesseract drops a blurred leading letter: "04" for "E04")
   // votes for the longer shape too where that has three reads of its own (seed 2: 15 reads of
-  // "99", 14 of "A99").
+  // "99", 14 of "A99"). A field: what the longer has before the shorter ends in a separator,
+  // or is of another kind than what follows (a letter before digits); a digit more before
+  // digits is a misread within the field, no field lost (seed 6: 3 of its "2.074" labels read
+  // "27.074", and "99.999" took all the votes of "9.999").
   std::map<std::string, int> shapes;
   int valid = 0;
   for (const auto& r : *reads)
@@ -87,8 +90,11 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
   for (const auto& [longer, n_longer] : shapes)
     for (const auto& [shorter, n] : shapes)
       if (n_longer >= 3 && longer.size() > shorter.size() && longer.size() <= shorter.size() + 2 &&
-          longer.compare(longer.size() - shorter.size(), shorter.size(), shorter) == 0)
-        votes[longer] += n;
+          longer.compare(longer.size() - shorter.size(), shorter.size(), shorter) == 0) {
+        const char before = longer[longer.size() - shorter.size() - 1], first = shorter.front();
+        const bool separator = before == '.' || before == '-' || first == '.' || first == '-';
+        if (separator || before != first) votes[longer] += n;
+      }
   std::string scheme;
   int most = 0;
   for (const auto& [sh, n] : votes)

@@ -286,6 +286,11 @@ TEST(PlanStages, RoomNumbersAreFittedToThePlansNumberingScheme) {
   EXPECT_EQ(plans::FitToNumberingScheme(&lost, &scheme), 4);
   EXPECT_EQ(scheme, "A99");
   EXPECT_EQ(lost, (std::vector<std::string>{"E01", "E02", "E03", "E04", "E05", "E06", "E07"}));
+  // A digit more read at the front of a field ("27.074" for "2.074") is no lost field: the
+  // shorter reads do not vote for the longer shape (seed 6), which then has too few reads.
+  std::vector<std::string> extra = {"2.071", "2.072", "2.073", "27.074", "27.075", "2.076", "27.077", "2.078"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&extra, &scheme), 0);
+  EXPECT_EQ(scheme, "9.999");
   // The leading letter lost on two reads, where two of the 19 that kept it read it as another
   // (seed 230: at nine in ten needed, 17 of 19, the lost letters were not put back).
   std::vector<std::string> blurred = {"E01", "E02", "E03", "E04", "E05", "E06", "E07", "E08", "E09", "E10", "E11",
