@@ -2882,10 +2882,9 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         // corner that the route's arrow passes, seed 60; the part of the gap the sign leaves
         // showing) is the sign's exit: it is moved beneath the sign, on the same space's wall.
         int found = -1;
+        double found_at = side + 0.5 * s;  // (the nearest such exit)
         for (size_t i = 0; i < kept.size(); ++i)
-          if (kept[i].exit && cv::norm(kept[i].centre - c) < side + 0.5 * s &&
-              (found < 0 || cv::norm(kept[i].centre - c) < cv::norm(kept[size_t(found)].centre - c)))
-            found = int(i);
+          if (kept[i].exit && cv::norm(kept[i].centre - c) < found_at) found = int(i), found_at = cv::norm(kept[i].centre - c);
         const cv::Rect near = Padded(r, reach, sl.size());
         std::pair<double, cv::Point2d> in{1e18, {}}, out{1e18, {}};
         int space = -1;

@@ -14,15 +14,18 @@ namespace indoorkit::plans {
 
 namespace {
 
+// A room number's separator between its fields.
+bool IsSeparator(char c) { return c == '.' || c == '-'; }
+
 // "2.041", "E17", "A-103", "B-12a": letters, digits, one separator; at least one digit.
 bool LooksLikeRoomNumber(const std::string& s) {
   if (s.size() < 2 || s.size() > 8) return false;
   int digits = 0;
   for (char c : s) {
     if (std::isdigit(static_cast<unsigned char>(c))) ++digits;
-    else if (!std::isalpha(static_cast<unsigned char>(c)) && c != '.' && c != '-') return false;
+    else if (!std::isalpha(static_cast<unsigned char>(c)) && !IsSeparator(c)) return false;
   }
-  return digits >= 1 && s.front() != '.' && s.front() != '-' && s.back() != '.' && s.back() != '-';
+  return digits >= 1 && !IsSeparator(s.front()) && !IsSeparator(s.back());
 }
 
 // A room number's shape: digits as '9', letters as 'A', separators as they are.
@@ -92,8 +95,7 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
       if (n_longer >= 3 && longer.size() > shorter.size() && longer.size() <= shorter.size() + 2 &&
           longer.compare(longer.size() - shorter.size(), shorter.size(), shorter) == 0) {
         const char before = longer[longer.size() - shorter.size() - 1], first = shorter.front();
-        const bool separator = before == '.' || before == '-' || first == '.' || first == '-';
-        if (separator || before != first) votes[longer] += n;
+        if (IsSeparator(before) || IsSeparator(first) || before != first) votes[longer] += n;
       }
   std::string scheme;
   int most = 0;
@@ -139,7 +141,7 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
         if (!best) return {};
         r[i] = best;
       } else if (want != '9' && want != 'A' && r[i] != want) {
-        if (r[i] != '.' && r[i] != '-') return {};
+        if (!IsSeparator(r[i])) return {};
         r[i] = want;
       }
     }
