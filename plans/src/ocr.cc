@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
 
+#include "indoorkit/navmodel/io.h"
 #include "stages.h"
 #include "text_reader.h"
 
@@ -182,6 +184,56 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
   return changed;
 }
 
+// Across a step edge whose two sides are flat for a few pixels (the side of a wall, of a bold
+// glyph, of a sign), a step of height h blurred by sigma rises h * erf(0.5 / (sigma sqrt 2))
+// over the pixel at its middle: each such edge pixel gives a sigma, the median is returned.
+double EdgeBlurSigma(const cv::Mat1b& gray, const cv::Rect& roi_in) {
+  const cv::Rect roi = roi_in & cv::Rect(0, 0, gray.cols, gray.rows);
+  if (roi.width < 20 || roi.height < 20) return 0;
+  cv::Mat1f g;
+  gray(roi).convertTo(g, CV_32F);
+  cv::Mat1f gx, gy;
+  cv::Sobel(g, gx, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(g, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+  auto at = [&](double x, double y) {  // bilinear
+    const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    const float fx = float(x - x0), fy = float(y - y0);
+    return (1 - fy) * ((1 - fx) * g(y0, x0) + fx * g(y0, x0 + 1)) + fy * ((1 - fx) * g(y0 + 1, x0) + fx * g(y0 + 1, x0 + 1));
+  };
+  constexpr int kReach = 6;
+  std::vector<double> sigmas;
+  for (int y = kReach + 2; y < g.rows - kReach - 2; ++y)
+    for (int x = kReach + 2; x < g.cols - kReach - 2; ++x) {
+      const float dx = gx(y, x), dy = gy(y, x);
+      const float m = std::hypot(dx, dy);
+      if (m < 10) continue;
+      const double ux = dx / m, uy = dy / m;
+      // The edge's middle: the slope peaks here along the gradient.
+      const int sx = int(std::lround(ux)), sy = int(std::lround(uy));
+      if (std::hypot(gx(y + sy, x + sx), gy(y + sy, x + sx)) > m || std::hypot(gx(y - sy, x - sx), gy(y - sy, x - sx)) >= m) continue;
+      double p[2 * kReach + 1];
+      for (int t = -kReach; t <= kReach; ++t) p[t + kReach] = at(x + t * ux, y + t * uy);
+      const double lo = (p[0] + p[1] + p[2]) / 3, hi = (p[2 * kReach] + p[2 * kReach - 1] + p[2 * kReach - 2]) / 3;
+      const double h = hi - lo;
+      if (h < 60) continue;
+      if (std::abs(p[0] - p[2]) > 0.1 * h || std::abs(p[2 * kReach] - p[2 * kReach - 2]) > 0.1 * h) continue;
+      // The rise over the pixel at the middle (half a pixel either side of the steepest point).
+      double rise = 0;
+      for (double t = -1.5; t <= 1.5; t += 0.25) rise = std::max(rise, double(at(x + (t + 0.5) * ux, y + (t + 0.5) * uy) - at(x + (t - 0.5) * ux, y + (t - 0.5) * uy)));
+      const double r = std::clamp(rise / h, 0.05, 0.999);
+      // erf(0.5 / (s sqrt 2)) = r, by bisection on s.
+      double a = 0.05, b = 6;
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (a + b);
+        (std::erf(0.5 / (mid * std::sqrt(2.0))) > r ? a : b) = mid;
+      }
+      sigmas.push_back(0.5 * (a + b));
+    }
+  if (sigmas.size() < 50) return 0;
+  std::nth_element(sigmas.begin(), sigmas.begin() + long(sigmas.size() / 2), sigmas.end());
+  return sigmas[sigmas.size() / 2];
+}
+
 namespace {
 
 // A label's box run on along its rows over ink the wall image took (a label joined to a door's
@@ -305,6 +357,10 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   // (0.351 at 80, 0.352 at 96). The deal is fixed, so the texts are the same from run to run.
   std::vector<std::string> texts(word_boxes.size());
   constexpr double kLabelHeightPx = 64, kSharpen = 6;
+  // Deconvolved where the photo's blur is measured (EdgeBlurSigma): 0.8 of the measure, whose
+  // edges include the sheet's own anti-aliasing and the rectification's resampling.
+  const double blur = word_boxes.empty() ? 0 : EdgeBlurSigma(e.gray, pr.box);
+  const double deblur = 0.8 * blur;
   if (!word_boxes.empty() && reader.Start()) {
     std::vector<cv::Rect> dealt[2];
     for (size_t k = 0; k < word_boxes.size(); ++k) dealt[k % 2].push_back(word_boxes[k]);
@@ -314,11 +370,11 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       other.emplace([&] {
         std::unique_ptr<TextLineReader> mine;
         TextLineReader& r2 = GivenOrOwn(second, &mine, kRoomNumberAlphabet);
-        if (r2.Start()) got[1] = r2.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen);
+        if (r2.Start()) got[1] = r2.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen, deblur);
       });
-    got[0] = reader.ReadLines(e.gray, dealt[0], kLabelHeightPx, kSharpen);
+    got[0] = reader.ReadLines(e.gray, dealt[0], kLabelHeightPx, kSharpen, deblur);
     if (other) other->Join();
-    if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen);
+    if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen, deblur);
     for (size_t k = 0; k < word_boxes.size(); ++k) texts[k] = got[k % 2][k / 2];
   }
   for (auto& t : texts)
@@ -350,7 +406,8 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
                                       (scheme.empty() ? " reads left out: they share no numbering scheme"
                                                       : " reads left out: not of the plan's numbering scheme " + scheme)
                                 : "") +
-                    (too_small ? "; " + std::to_string(too_small) + " labels too small to read (< " + std::to_string(min_label_px) + " px)" : ""));
+                    (too_small ? "; " + std::to_string(too_small) + " labels too small to read (< " + std::to_string(min_label_px) + " px)" : "") +
+                    (deblur > 0 ? "; labels deconvolved for a blur of " + FormatFixed(deblur, 2) + " px" : ""));
   return refs;
 }
 

@@ -189,6 +189,12 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& re
                                          double px_per_m, int min_label_px, Report* report,
                                          TextLineReader* first = nullptr, TextLineReader* second = nullptr);
 
+/// The photo's blur at the drawing: the sigma (px) of the Gaussian that blurs the step edges
+/// of `gray` within `roi` as they are (each edge's two sides flat for 6 px, 60 grey levels
+/// or more apart); 0 where fewer than 50 edge pixels qualify. It includes the sheet's own
+/// anti-aliasing and the rectification's resampling.
+double EdgeBlurSigma(const cv::Mat1b& gray, const cv::Rect& roi);
+
 /// Room numbers read on one plan, fitted to the plan's numbering scheme: the shape (letters,
 /// digits, separators) most reads share. A read of another shape whose odd characters are
 /// Tesseract's usual confusions (O for 0, 8 for B, ...; a letter only one the plan uses

@@ -31,23 +31,51 @@ std::mutex& StartMutex() {
   return mu;
 }
 
+// A crop deconvolved by Richardson-Lucy iterations for a Gaussian blur of `sigma` px: the
+// ink (255 - grey, kept positive) is the image the iterations restore. The crop's edges are
+// run on by replication so that the blur sees no border.
+cv::Mat1b Deconvolved(const cv::Mat1b& src, double sigma, int iterations) {
+  constexpr int kPad = 8;
+  cv::Mat1b padded;
+  cv::copyMakeBorder(src, padded, kPad, kPad, kPad, kPad, cv::BORDER_REPLICATE);
+  cv::Mat1f observed;
+  padded.convertTo(observed, CV_32F, -1.0, 256.0);  // ink + 1: never zero
+  cv::Mat1f estimate = observed.clone(), blurred, ratio;
+  for (int i = 0; i < iterations; ++i) {
+    cv::GaussianBlur(estimate, blurred, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+    cv::divide(observed, cv::max(blurred, 1e-3f), ratio);
+    cv::GaussianBlur(ratio, ratio, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+    estimate = estimate.mul(ratio);
+  }
+  cv::Mat1b out;
+  estimate.convertTo(out, CV_8U, -1.0, 256.0);  // saturates
+  return out(cv::Rect(kPad, kPad, src.cols, src.rows)).clone();
+}
+
+// `src` sharpened by an unsharp mask of 1 px with amount `amount`.
+cv::Mat1b Sharpened(const cv::Mat1b& src, double amount) {
+  cv::Mat1f f, blurred;
+  src.convertTo(f, CV_32F);
+  cv::GaussianBlur(f, blurred, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
+  const cv::Mat1f out = f * (1 + amount) - blurred * amount;
+  cv::Mat1b sharpened;
+  out.convertTo(sharpened, CV_8U);  // saturates
+  return sharpened;
+}
+
 // The box of `gray` scaled so that it is about `target_height_px` high (at most 6x, never
-// down); empty when the box lies off the image. With `sharpen` > 0 the crop is first
-// sharpened at its own resolution by an unsharp mask of 1 px (amount `sharpen`).
-cv::Mat1b ScaledCrop(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px, double sharpen = 0) {
+// down); empty when the box lies off the image. Before scaling, at the crop's own
+// resolution: with `deblur_sigma` > 0 deconvolved for that blur and then sharpened by an
+// unsharp mask of amount 2; else with `sharpen` > 0 sharpened by one of that amount.
+cv::Mat1b ScaledCrop(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px, double sharpen = 0,
+                     double deblur_sigma = 0) {
   const cv::Rect r = box & cv::Rect(0, 0, gray.cols, gray.rows);
   cv::Mat1b crop;
   if (r.area() <= 0) return crop;
-  cv::Mat1b src = gray(r);  // (a view: the sharpened crop is a copy of its own)
-  if (sharpen > 0) {
-    cv::Mat1f f, blurred;
-    src.convertTo(f, CV_32F);
-    cv::GaussianBlur(f, blurred, cv::Size(0, 0), 1.0, 1.0, cv::BORDER_REPLICATE);
-    const cv::Mat1f out = f * (1 + sharpen) - blurred * sharpen;
-    cv::Mat1b sharpened;
-    out.convertTo(sharpened, CV_8U);  // saturates
-    src = sharpened;
-  }
+  cv::Mat1b src = gray(r);  // (a view: a filtered crop is a copy of its own)
+  constexpr int kIterations = 20;
+  if (deblur_sigma > 0) src = Sharpened(Deconvolved(src, deblur_sigma, kIterations), 2);
+  else if (sharpen > 0) src = Sharpened(src, sharpen);
   const double f = std::clamp(target_height_px / r.height, 1.0, 6.0);
   cv::resize(src, crop, cv::Size(), f, f, cv::INTER_CUBIC);
   return crop;
@@ -129,7 +157,7 @@ std::string TextLineReader::Read(const cv::Mat1b& gray, const cv::Rect& box, dou
 }
 
 std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes,
-                                                  double target_height_px, double sharpen) {
+                                                  double target_height_px, double sharpen, double deblur_sigma) {
   std::vector<std::string> out(boxes.size());
   if (!started_ || boxes.empty()) return out;
   NoOpenMpTeam();
@@ -139,7 +167,7 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
   std::vector<int> top(boxes.size(), -1);
   int width = 0, height = kMargin;
   for (size_t i = 0; i < boxes.size(); ++i) {
-    crops[i] = ScaledCrop(gray, boxes[i], target_height_px, sharpen);
+    crops[i] = ScaledCrop(gray, boxes[i], target_height_px, sharpen, deblur_sigma);
     if (crops[i].empty()) continue;
     top[i] = height;
     height += crops[i].rows + gap;

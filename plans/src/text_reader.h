@@ -28,10 +28,12 @@ class TextLineReader {
   std::string Read(const cv::Mat1b& gray, const cv::Rect& box, double target_height_px);
   /// The text of each box, read in one pass: the boxes, each scaled as Read does, are stacked
   /// one per line on one page (Tesseract's cost is mostly per call: 60 labels took 1 s read
-  /// one by one). Lines are told apart by where they lie on the page. `sharpen` > 0: each box
-  /// is first sharpened by an unsharp mask of 1 px with that amount (small blurred glyphs).
+  /// one by one). Lines are told apart by where they lie on the page. Small blurred glyphs:
+  /// `deblur_sigma` > 0: each box is first deconvolved (Richardson-Lucy, 20 iterations) for a
+  /// Gaussian blur of that sigma (px) and then sharpened by an unsharp mask of 1 px, amount 2;
+  /// else `sharpen` > 0: sharpened by such a mask of that amount.
   std::vector<std::string> ReadLines(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes,
-                                     double target_height_px, double sharpen = 0);
+                                     double target_height_px, double sharpen = 0, double deblur_sigma = 0);
 
  private:
   std::string whitelist_;

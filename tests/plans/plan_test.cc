@@ -260,6 +260,31 @@ TEST(PlanStages, ALabelRunningIntoTheWallImageIsReadWhole) {
   EXPECT_EQ(sorted, (std::vector<std::string>{"2.041", "E17"}));
 }
 
+TEST(PlanStages, ThePhotosBlurIsMeasuredAcrossStepEdges) {
+  // Walls 12 px thick and filled signs on paper, blurred by a known Gaussian, with the
+  // photo's noise: the measure is the blur's sigma.
+  cv::Mat1b sheet(600, 800, uchar(245));
+  cv::rectangle(sheet, cv::Rect(60, 60, 680, 480), cv::Scalar(20), 12);
+  cv::line(sheet, cv::Point(400, 60), cv::Point(400, 540), cv::Scalar(20), 12);
+  cv::line(sheet, cv::Point(60, 300), cv::Point(740, 300), cv::Scalar(20), 12);
+  for (int i = 0; i < 6; ++i) cv::rectangle(sheet, cv::Rect(100 + 100 * i, 120, 30, 30), cv::Scalar(40), cv::FILLED);
+  cv::RNG rng(7);
+  for (double sigma : {0.7, 1.1, 1.6}) {
+    cv::Mat1f f;
+    sheet.convertTo(f, CV_32F);
+    cv::GaussianBlur(f, f, cv::Size(0, 0), sigma);
+    cv::Mat1f noise(f.size());
+    rng.fill(noise, cv::RNG::NORMAL, 0, 4);
+    cv::Mat1b photo;
+    cv::Mat1f(f + noise).convertTo(photo, CV_8U);
+    EXPECT_NEAR(plans::EdgeBlurSigma(photo, cv::Rect(0, 0, 800, 600)), sigma, 0.1) << sigma;
+  }
+  // Nothing but paper and hairlines: no step edges to measure.
+  cv::Mat1b hair(600, 800, uchar(245));
+  cv::line(hair, cv::Point(50, 50), cv::Point(750, 50), cv::Scalar(20), 1);
+  EXPECT_EQ(plans::EdgeBlurSigma(hair, cv::Rect(0, 0, 800, 600)), 0.0);
+}
+
 TEST(PlanStages, RoomNumbersAreFittedToThePlansNumberingScheme) {
   // Wings A to D: a B read as 8 or 6, a dash lost, an O for a 0; a fragment of another shape
   // and an empty read stay; the wing letters are no misreads of one another.
@@ -1831,6 +1856,15 @@ TEST(PlanPipeline, SmallBlurredRoomNumbersAreRead) {
   const EvalResult e = RunAndScore(14);
   ASSERT_GT(e.spaces.true_with_shown_ref, 60);
   EXPECT_GT(e.spaces.shown_ref_accuracy, 0.8);
+}
+
+TEST(PlanPipeline, HeavilyBlurredRoomNumbersAreDeconvolvedBeforeTheyAreRead) {
+  // Seed 9 (din): its 65 room numbers ("B-012") are 9 px high on a photo blurred by a
+  // Gaussian of 1.2 px; sharpened, the glyphs stayed blobs and 1 in 65 was read right. Each
+  // label is deconvolved for the blur measured across the drawing's edges first: 0.83.
+  const EvalResult e = RunAndScore(9);
+  ASSERT_GT(e.spaces.true_with_shown_ref, 60);
+  EXPECT_GT(e.spaces.shown_ref_accuracy, 0.7);
 }
 
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
