@@ -79,6 +79,93 @@ const char* LettersFor(char digit) {
 
 }  // namespace
 
+namespace {
+
+// A read fitted to one numbering scheme: what the reads of the scheme's shape have at each
+// position, and a read of another shape taken to it where its odd characters are the usual
+// confusions.
+class SchemeFitter {
+ public:
+  // `exact`: the reads that vote for the scheme's shape as their own (VoteShape).
+  SchemeFitter(std::string scheme, const std::vector<std::string>& reads, int exact)
+      : scheme_(std::move(scheme)), exact_(exact), seen_(scheme_.size()) {
+    for (const auto& r : reads)
+      if (Shape(r) == scheme_)
+        for (size_t i = 0; i < scheme_.size(); ++i) ++seen_[i][r[i]];
+  }
+  const std::string& scheme() const { return scheme_; }
+  int exact() const { return exact_; }
+
+  // The character nearly all reads of the scheme's shape have at position i (0: none).
+  char Constant(size_t i, double share) const {
+    for (const auto& [c, n] : seen_[i])
+      if (n >= share * exact_) return c;
+    return 0;
+  }
+
+  // `r` taken to the scheme's shape (empty where it cannot be): its characters of the wrong
+  // kind the usual confusions, a separator lost, or a leading field not read.
+  std::string Fit(const std::string& r) const {
+    const size_t len = scheme_.size();
+    std::string f = Confused(r);
+    // A separator lost in the blur ("A217" for "A-217").
+    for (size_t j = 0; f.empty() && j < len && r.size() + 1 == len; ++j)
+      if (scheme_[j] != '9' && scheme_[j] != 'A') f = Confused(r.substr(0, j) + scheme_[j] + r.substr(j));
+    // A leading letter or field nearly every other read shares, not read ("04" for "E04"): 85
+    // in a hundred of the scheme's reads (at nine in ten, two leading E's of 19 read as C and
+    // L left a plan's 13 two-digit reads out, world 230; seeds 1-80 ref accuracy 0.354 ->
+    // 0.357, 201-240 0.322 -> 0.327).
+    for (size_t k = 1; f.empty() && k <= 2 && r.size() + k == len; ++k) {
+      std::string head;
+      for (size_t i = 0; i < k; ++i)
+        if (const char c = Constant(i, 0.85)) head += c;
+      if (head.size() == k) f = Confused(head + r);
+    }
+    return f;
+  }
+
+ private:
+  // A read of the scheme's length whose characters of the wrong kind are the usual confusions.
+  std::string Confused(std::string r) const {
+    const size_t len = scheme_.size();
+    if (r.size() != len) return {};
+    for (size_t i = 0; i < len; ++i) {
+      const char want = scheme_[i];
+      const bool digit = std::isdigit(static_cast<unsigned char>(r[i])), letter = std::isalpha(static_cast<unsigned char>(r[i]));
+      if (want == '9' && !digit) {
+        if (!letter || !DigitFor(r[i])) return {};
+        r[i] = DigitFor(r[i]);
+      } else if (want == 'A' && !letter) {
+        if (!digit) return {};
+        // The confusable letter most reads have there (a wing's letter the plan uses).
+        char best = 0;
+        int n_best = 0;
+        for (const char* c = LettersFor(r[i]); *c; ++c) {
+          const auto it = seen_[i].find(*c);
+          if (it != seen_[i].end() && it->second > n_best) n_best = it->second, best = *c;
+        }
+        // None of them read there: a wing's letter next after one that is (wings are lettered
+        // in order; a B wing read 8 or 5 on all its labels beside an A wing, world 236).
+        // (Seeds 1-80 ref accuracy 0.357 -> 0.358, 201-240 0.327 -> 0.332; no world lost.)
+        for (const char* c = LettersFor(r[i]); !best && *c; ++c)
+          if (*c > 'A' && seen_[i].count(char(*c - 1))) best = *c;
+        if (!best) return {};
+        r[i] = best;
+      } else if (want != '9' && want != 'A' && r[i] != want) {
+        if (!IsSeparator(r[i])) return {};
+        r[i] = want;
+      }
+    }
+    return r;
+  }
+
+  std::string scheme_;
+  int exact_ = 0;
+  std::vector<std::map<char, int>> seen_;
+};
+
+}  // namespace
+
 int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_out) {
   // The scheme: the shape most reads have (at least 3, at least 30 % of the room numbers). A
   // read that lost a leading field (Tesseract drops a blurred leading letter: "04" for "E04")
@@ -99,73 +186,50 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
         const char before = longer[longer.size() - shorter.size() - 1], first = shorter.front();
         if (IsSeparator(before) || IsSeparator(first) || before != first) votes[longer] += n;
       }
-  std::string scheme;
+  // A read that lost its separator in the blur ("A109" for "A-109") votes for the shape with
+  // it where that has three reads of its own (a separator is lost, none is made up).
+  for (const auto& [with, n_with] : shapes)
+    for (const auto& [without, n] : shapes)
+      if (n_with >= 3 && with.size() == without.size() + 1)
+        for (size_t j = 1; j + 1 < with.size(); ++j)
+          if (IsSeparator(with[j]) && with.compare(0, j, without, 0, j) == 0 &&
+              with.compare(j + 1, std::string::npos, without, j, std::string::npos) == 0) {
+            votes[with] += n;
+            break;
+          }
+  std::string best;
   int most = 0;
   for (const auto& [sh, n] : votes)
-    if (n > most) most = n, scheme = sh;
-  const int exact = shapes[scheme];  // the reads of the scheme's own shape
-  if (exact < 3 || 10 * most < 3 * valid) return 0;
+    if (n > most) most = n, best = sh;
+  if (shapes[best] < 3 || 10 * most < 3 * valid) return 0;
+  // A letter field takes a few letters on one plan (its wings, its storey). Where the blur
+  // turns the digit after a plan's constant leading letter into letters (S for 5, T for 7, G
+  // for 6, B for 8: seed 73, "AS1" for "A51"), that position shows many letters, nearly all
+  // of them a digit's confusions: it is a digit where the shape with a digit there has three
+  // reads of its own. (A leading letter read many ways is the wing's or storey's letter
+  // blurred: seed 3's "B01" read B, S, O, E.)
+  const SchemeFitter voted(best, *reads, shapes[best]);
+  for (size_t i = 1; i < best.size(); ++i) {
+    if (best[i] != 'A' || best[i - 1] != 'A' || !voted.Constant(i - 1, 0.85)) continue;
+    std::map<char, int> letters;
+    int n = 0, confusable = 0;
+    for (const auto& r : *reads)
+      if (Shape(r) == best) ++letters[r[i]], ++n, confusable += DigitFor(r[i]) != 0;
+    std::string digit = best;
+    digit[i] = '9';
+    if (letters.size() >= 4 && 10 * confusable >= 8 * n && shapes.count(digit) && shapes[digit] >= 3) best = digit;
+  }
+  std::optional<SchemeFitter> chosen;
+  chosen.emplace(best, *reads, shapes[best]);
+  const SchemeFitter& fitter = *chosen;
+  const std::string& scheme = fitter.scheme();
+  const int exact = fitter.exact();
   if (scheme_out) *scheme_out = scheme;
   const size_t len = scheme.size();
-  // What the reads of that shape have at each position.
-  std::vector<std::map<char, int>> seen(len);
-  for (const auto& r : *reads)
-    if (Shape(r) == scheme)
-      for (size_t i = 0; i < len; ++i) ++seen[i][r[i]];
-  auto constant = [&](size_t i, double share) -> char {  // the character nearly all have there
-    for (const auto& [c, n] : seen[i])
-      if (n >= share * exact) return c;
-    return 0;
-  };
-  // A read of the scheme's length whose characters of the wrong kind are the usual confusions.
-  auto fit = [&](std::string r) -> std::string {
-    if (r.size() != len) return {};
-    for (size_t i = 0; i < len; ++i) {
-      const char want = scheme[i];
-      const bool digit = std::isdigit(static_cast<unsigned char>(r[i])), letter = std::isalpha(static_cast<unsigned char>(r[i]));
-      if (want == '9' && !digit) {
-        if (!letter || !DigitFor(r[i])) return {};
-        r[i] = DigitFor(r[i]);
-      } else if (want == 'A' && !letter) {
-        if (!digit) return {};
-        // The confusable letter most reads have there (a wing's letter the plan uses).
-        char best = 0;
-        int n_best = 0;
-        for (const char* c = LettersFor(r[i]); *c; ++c) {
-          const auto it = seen[i].find(*c);
-          if (it != seen[i].end() && it->second > n_best) n_best = it->second, best = *c;
-        }
-        // None of them read there: a wing's letter next after one that is (wings are lettered
-        // in order; a B wing read 8 or 5 on all its labels beside an A wing, world 236).
-        // (Seeds 1-80 ref accuracy 0.357 -> 0.358, 201-240 0.327 -> 0.332; no world lost.)
-        for (const char* c = LettersFor(r[i]); !best && *c; ++c)
-          if (*c > 'A' && seen[i].count(char(*c - 1))) best = *c;
-        if (!best) return {};
-        r[i] = best;
-      } else if (want != '9' && want != 'A' && r[i] != want) {
-        if (!IsSeparator(r[i])) return {};
-        r[i] = want;
-      }
-    }
-    return r;
-  };
   int changed = 0;
   for (auto& r : *reads) {
     if (r.empty() || Shape(r) == scheme) continue;
-    std::string f = fit(r);
-    // A separator lost in the blur ("A217" for "A-217").
-    for (size_t j = 0; f.empty() && j < len && r.size() + 1 == len; ++j)
-      if (scheme[j] != '9' && scheme[j] != 'A') f = fit(r.substr(0, j) + scheme[j] + r.substr(j));
-    // A leading letter or field nearly every other read shares, not read ("04" for "E04"): 85
-    // in a hundred of the scheme's reads (at nine in ten, two leading E's of 19 read as C and
-    // L left a plan's 13 two-digit reads out, world 230; seeds 1-80 ref accuracy 0.354 ->
-    // 0.357, 201-240 0.322 -> 0.327).
-    for (size_t k = 1; f.empty() && k <= 2 && r.size() + k == len; ++k) {
-      std::string head;
-      for (size_t i = 0; i < k; ++i)
-        if (const char c = constant(i, 0.85)) head += c;
-      if (head.size() == k) f = fit(head + r);
-    }
+    const std::string f = fitter.Fit(r);
     if (!f.empty() && f != r) r = f, ++changed;
   }
   // The leading field (before the first separator; without one, the leading letters) is the
@@ -176,7 +240,7 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
   if (lead == std::string::npos) lead = scheme.find('9');
   if (exact >= 5)
     for (size_t i = 0; i < lead && i < len; ++i) {
-      const char c = constant(i, scheme[i] == '9' ? 0.8 : 0.9);
+      const char c = fitter.Constant(i, scheme[i] == '9' ? 0.8 : 0.9);
       if (!c) continue;
       for (auto& r : *reads)
         if (Shape(r) == scheme && r[i] != c) r[i] = c, ++changed;

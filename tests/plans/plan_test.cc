@@ -328,6 +328,22 @@ TEST(PlanStages, RoomNumbersAreFittedToThePlansNumberingScheme) {
   std::vector<std::string> wing_b = {"A-001", "A-002", "A-003", "A-004", "8-001", "5-002", "0-003"};
   EXPECT_EQ(plans::FitToNumberingScheme(&wing_b), 2);
   EXPECT_EQ(wing_b, (std::vector<std::string>{"A-001", "A-002", "A-003", "A-004", "B-001", "B-002", "0-003"}));
+  // The separator lost on most reads (seed 23): those vote for the shape with it, which has
+  // three reads of its own; the separator is put back.
+  std::vector<std::string> dash = {"A-101", "A-102", "A-103", "A104", "A105", "A106", "A107", "A108"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&dash, &scheme), 5);
+  EXPECT_EQ(scheme, "A-999");
+  EXPECT_EQ(dash[7], "A-108");
+  // The digit after a constant leading letter read as many letters, each a digit's confusion
+  // (seed 73, "AS1" for "A51"): that position is a digit. A letter field read as a few
+  // letters stays one (the wings above).
+  std::vector<std::string> digit = {"A44", "A32", "A17", "AS1", "AT4", "AG4", "AB3", "AZ1", "AS2", "AT7", "AO8"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&digit, &scheme), 8);
+  EXPECT_EQ(scheme, "A99");
+  EXPECT_EQ(digit, (std::vector<std::string>{"A44", "A32", "A17", "A51", "A74", "A64", "A83", "A21", "A52", "A77", "A08"}));
+  std::vector<std::string> two_letters = {"EG1", "EG2", "EG3", "EG4", "UG1", "UG2", "E11", "E12", "E13"};
+  EXPECT_EQ(plans::FitToNumberingScheme(&two_letters, &scheme), 0);
+  EXPECT_EQ(scheme, "AA9");
   // No scheme most reads share: nothing changes.
   std::vector<std::string> mixed = {"A-1", "2.04", "E17", "8-206"};
   EXPECT_EQ(plans::FitToNumberingScheme(&mixed), 0);
