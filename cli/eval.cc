@@ -108,6 +108,7 @@ void PrintResult(const EvalResult& r) {
             << "  kind accuracy     " << F(r.spaces.kind_accuracy, 3) << "\n"
             << "  ref accuracy      " << F(r.spaces.ref_accuracy, 3) << " (" << r.spaces.true_with_ref << " refs)\n"
             << "  shown ref acc.    " << F(r.spaces.shown_ref_accuracy, 3) << " (" << r.spaces.true_with_shown_ref << " refs shown)\n"
+            << "  ref precision     " << F(r.spaces.ref_precision, 3) << " (" << r.spaces.pred_with_ref << " refs given)\n"
             << "boundary RMS        " << F(r.boundary_rms_m, 3) << " m\n"
             << "georeference        " << (r.georeferenced ? "" : "(not georeferenced) ") << "centroid error "
             << F(r.centroid_error_m, 3) << " m, rotation error " << F(r.rotation_error_deg, 3) << " deg\n"
@@ -139,7 +140,7 @@ struct Mean {
 
 struct Agg {
   int worlds = 0;
-  Mean recall, precision, miou, kind, ref, ref_shown, brms, cerr, rerr, herr, herr_stairs, drec, dprec, gen, pred, eval, verr, vface;
+  Mean recall, precision, miou, kind, ref, ref_shown, ref_prec, brms, cerr, rerr, herr, herr_stairs, drec, dprec, gen, pred, eval, verr, vface;
   int true_spaces = 0, merged = 0, split = 0, poor = 0, absent = 0, views_true = 0, views_found = 0;
   std::array<int, kSpaceKindCount> kind_true{}, kind_matched{};
   void Add(const Row& w) {
@@ -163,6 +164,7 @@ struct Agg {
     kind.Add(w.r.spaces.kind_accuracy);
     ref.Add(w.r.spaces.ref_accuracy);
     ref_shown.Add(w.r.spaces.shown_ref_accuracy);
+    ref_prec.Add(w.r.spaces.ref_precision);
     brms.Add(w.r.boundary_rms_m);
     cerr.Add(w.r.centroid_error_m);
     rerr.Add(w.r.rotation_error_deg);
@@ -184,7 +186,7 @@ struct Agg {
   json Json() const {
     auto n = [](const Mean& m) -> json { return std::isfinite(m.Get()) ? json(m.Get()) : json(nullptr); };
     return {{"worlds", worlds}, {"by_kind", ByKind()}, {"recall", n(recall)}, {"precision", n(precision)}, {"mean_iou", n(miou)},
-            {"kind_accuracy", n(kind)}, {"ref_accuracy", n(ref)}, {"shown_ref_accuracy", n(ref_shown)},
+            {"kind_accuracy", n(kind)}, {"ref_accuracy", n(ref)}, {"shown_ref_accuracy", n(ref_shown)}, {"ref_precision", n(ref_prec)},
             {"boundary_rms_m", n(brms)},
             {"centroid_error_m", n(cerr)}, {"rotation_error_deg", n(rerr)}, {"storey_height_error_m", n(herr)},
             {"storey_height_error_stairs_m", n(herr_stairs)},

@@ -297,6 +297,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
           ++ref_ok;
           if (shown.count(t.id)) ++shown_ref_ok;
         }
+        if (!NormaliseRef(p.ref).empty()) ++res.spaces.pred_with_ref;
         centroid_pairs.push_back({Centroid(t.polygon), Centroid(pp[size_t(j)])});
         pair_weights.push_back(Area(t.polygon));
         pair_iou.push_back(v);
@@ -347,6 +348,7 @@ EvalResult Evaluate(const Building& truth, const Building& pred_in, const EvalOp
   s.kind_accuracy = s.matched ? double(kind_ok) / s.matched : kNaN;
   s.ref_accuracy = s.true_with_ref ? double(ref_ok) / s.true_with_ref : kNaN;
   s.shown_ref_accuracy = s.true_with_shown_ref ? double(shown_ref_ok) / s.true_with_shown_ref : kNaN;
+  s.ref_precision = s.pred_with_ref ? double(ref_ok) / s.pred_with_ref : kNaN;
   res.boundary_rms_m = samples ? std::sqrt(sq_sum / double(samples)) : kNaN;
   res.storey_height_error_m = height_err;
   res.storey_height_error_stairs_m = height_err_stairs;
@@ -438,6 +440,8 @@ std::string EvalResultToJson(const EvalResult& r) {
         {"ref_accuracy", num(r.spaces.ref_accuracy)},
         {"true_with_shown_ref", r.spaces.true_with_shown_ref},
         {"shown_ref_accuracy", num(r.spaces.shown_ref_accuracy)},
+        {"pred_with_ref", r.spaces.pred_with_ref},
+        {"ref_precision", num(r.spaces.ref_precision)},
         {"missed", {{"merged", r.spaces.missed_merged}, {"split", r.spaces.missed_split},
                     {"poor", r.spaces.missed_poor}, {"absent", r.spaces.missed_absent}}},
         {"by_kind", by_kind}}},

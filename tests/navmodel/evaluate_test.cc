@@ -229,6 +229,15 @@ TEST(Evaluate, StoreyHeightAndRefs) {
   flat.storeys[0].stairs.clear();
   EXPECT_TRUE(std::isnan(Evaluate(flat, p).storey_height_error_stairs_m));  // no stairs drawn
   EXPECT_NEAR(r.spaces.ref_accuracy, 0.5, 1e-12);  // one of the two refs is wrong
+  EXPECT_EQ(r.spaces.pred_with_ref, 2);
+  EXPECT_NEAR(r.spaces.ref_precision, 0.5, 1e-12);  // ... and so one of the two given
+  // The wrong one left out instead: as many right, none given wrong.
+  Building unread = p;
+  unread.storeys[0].spaces[0].ref.clear();
+  const EvalResult u = Evaluate(t, unread);
+  EXPECT_NEAR(u.spaces.ref_accuracy, 0.5, 1e-12);
+  EXPECT_EQ(u.spaces.pred_with_ref, 1);
+  EXPECT_NEAR(u.spaces.ref_precision, 1.0, 1e-12);
   EXPECT_TRUE(std::isnan(r.spaces.shown_ref_accuracy));  // which refs the input shows: not given
   // Only the upper storey's room number is shown (printed on its plan): the misread one below
   // does not count against the shown-ref accuracy.

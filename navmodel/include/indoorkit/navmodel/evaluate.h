@@ -38,6 +38,8 @@ struct SpaceMetrics {
   double ref_accuracy = 0;  ///< over true spaces with a ref; NaN when none has one
   int true_with_shown_ref = 0;
   double shown_ref_accuracy = 0;  ///< the same over EvalOptions::refs_shown; NaN when unknown or none
+  int pred_with_ref = 0;          ///< matched predicted spaces that carry a ref
+  double ref_precision = 0;       ///< the share of those whose ref is the true one; NaN when none
   /// Why the unmatched true spaces were missed (they sum to true_count - matched):
   int missed_merged = 0;  ///< half of it lies in a predicted space that also holds half of another true space
   int missed_split = 0;   ///< two or more predicted spaces lie mostly inside it
