@@ -420,31 +420,64 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   // fit, seeds 1-40 0.487 at 48 px, 0.498 at 64, 0.501 at 72; seeds 41-80 0.345, 0.362, 0.356
   // (0.351 at 80, 0.352 at 96). The deal is fixed, so the texts are the same from run to run.
   std::vector<std::string> texts(word_boxes.size());
+  std::vector<float> confidence(word_boxes.size(), 0.0f);  // Tesseract's, 0-100
   constexpr double kLabelHeightPx = 64, kSharpen = 6;
   // Deconvolved where the photo's blur is measured (EdgeBlurSigma): 0.8 of the measure, whose
-  // edges include the sheet's own anti-aliasing and the rectification's resampling.
+  // edges include the sheet's own anti-aliasing and the rectification's resampling. A blur
+  // under half a pixel is none to undo (a drawing rendered sharp): sharpened only.
   const double blur = word_boxes.empty() ? 0 : EdgeBlurSigma(e.gray, pr.box);
-  const double deblur = 0.8 * blur;
+  const double deblur = 0.8 * blur >= 0.5 ? 0.8 * blur : 0;
   if (!word_boxes.empty() && reader.Start()) {
     std::vector<cv::Rect> dealt[2];
     for (size_t k = 0; k < word_boxes.size(); ++k) dealt[k % 2].push_back(word_boxes[k]);
     std::vector<std::string> got[2];  // got[1] stays empty when the second engine does not start
+    std::vector<float> sure[2];
     std::optional<Beside> other;
     if (dealt[1].size() >= 4)
       other.emplace([&] {
         std::unique_ptr<TextLineReader> mine;
         TextLineReader& r2 = GivenOrOwn(second, &mine, kRoomNumberAlphabet);
-        if (r2.Start()) got[1] = r2.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen, deblur);
+        if (r2.Start()) got[1] = r2.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen, deblur, &sure[1]);
       });
-    got[0] = reader.ReadLines(e.gray, dealt[0], kLabelHeightPx, kSharpen, deblur);
+    got[0] = reader.ReadLines(e.gray, dealt[0], kLabelHeightPx, kSharpen, deblur, &sure[0]);
     if (other) other->Join();
-    if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen, deblur);
-    for (size_t k = 0; k < word_boxes.size(); ++k) texts[k] = got[k % 2][k / 2];
+    if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen, deblur, &sure[1]);
+    for (size_t k = 0; k < word_boxes.size(); ++k) texts[k] = got[k % 2][k / 2], confidence[k] = sure[k % 2][k / 2];
   }
   for (auto& t : texts)
     t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), t.end());
   std::string scheme;
-  const int fitted = FitToNumberingScheme(&texts, &scheme);
+  int fitted = FitToNumberingScheme(&texts, &scheme);
+  // The reads the scheme does not take are read again with only the scheme's characters
+  // (its digits and separators, and the letters its reads have), then all fitted again: a
+  // blurred 0 is then no O or D, a 1 no I or L, and a letter field takes the plan's letters.
+  int reread = 0;
+  if (!scheme.empty() && reader.Start()) {
+    std::string chars = "0123456789";
+    for (char c : scheme)
+      if (IsSeparator(c) && chars.find(c) == std::string::npos) chars += c;
+    for (const auto& t : texts)
+      if (Shape(t) == scheme)
+        for (char c : t)
+          if (std::isalpha(static_cast<unsigned char>(c)) && chars.find(c) == std::string::npos) chars += c;
+    std::vector<cv::Rect> again;
+    std::vector<size_t> which;
+    for (size_t k = 0; k < texts.size(); ++k)
+      if (Shape(texts[k]) != scheme) again.push_back(word_boxes[k]), which.push_back(k);
+    if (!again.empty()) {
+      reader.SetWhitelist(chars);
+      std::vector<float> second_sure;
+      std::vector<std::string> second_reads = reader.ReadLines(e.gray, again, kLabelHeightPx, kSharpen, deblur, &second_sure);
+      reader.SetWhitelist(kRoomNumberAlphabet);
+      for (size_t j = 0; j < which.size(); ++j) {
+        std::string& t = second_reads[j];
+        t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), t.end());
+        if (!t.empty()) texts[which[j]] = t, confidence[which[j]] = second_sure[j], ++reread;
+      }
+      scheme.clear();
+      fitted = FitToNumberingScheme(&texts, &scheme);
+    }
+  }
   // A read the plan's numbering scheme does not bear out is left out: a wrong room number is
   // worse than none. On 21 tuning worlds (860 printed numbers) the 10 reads of another shape
   // than their plan's scheme were all wrong, and where a plan's reads share no scheme (its
@@ -452,6 +485,7 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
   // keeps them: too few to tell.
   const int valid = int(std::count_if(texts.begin(), texts.end(), LooksLikeRoomNumber));
   int off_scheme = 0;
+  std::map<std::string, std::vector<size_t>> rooms_of;  // the reads kept of each number
   for (size_t k = 0; k < texts.size(); ++k) {
     const std::string& t = texts[k];
     if (!LooksLikeRoomNumber(t)) continue;
@@ -459,17 +493,39 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       ++off_scheme;
       continue;
     }
-    refs[words_of[k]] = t;
-    ++read;
+    rooms_of[t].push_back(k);
+  }
+  // A room number names one room: a number read in two rooms is wrong in one of them at
+  // least. The read Tesseract is surest of keeps it where it is 20 points surer than each
+  // other; the rest are left out. (On the label crops of seeds 1-80, 171 reads shared their
+  // number: 57 right, 114 wrong; the surest kept 28 right and 16 wrong.)
+  int duplicates = 0;
+  for (const auto& [number, ks] : rooms_of) {
+    size_t surest = ks.front();
+    for (size_t k : ks)
+      if (confidence[k] > confidence[surest]) surest = k;
+    bool keep_surest = true;
+    for (size_t k : ks)
+      if (k != surest && confidence[k] + 20 > confidence[surest]) keep_surest = false;
+    for (size_t k : ks) {
+      if (ks.size() > 1 && !(keep_surest && k == surest)) {
+        ++duplicates;
+        continue;
+      }
+      refs[words_of[k]] = number;
+      ++read;
+    }
   }
   if (report)
     report->Add(Code::kPlanOcrRead, Severity::kInfo, "ocr", "",
                 std::to_string(read) + " room numbers read" +
                     (fitted ? " (" + std::to_string(fitted) + " fitted to the plan's numbering scheme)" : "") +
+                    (reread ? "; " + std::to_string(reread) + " read again with the scheme's characters only" : "") +
                     (off_scheme ? "; " + std::to_string(off_scheme) +
                                       (scheme.empty() ? " reads left out: they share no numbering scheme"
                                                       : " reads left out: not of the plan's numbering scheme " + scheme)
                                 : "") +
+                    (duplicates ? "; " + std::to_string(duplicates) + " reads left out: their number was read in another room too" : "") +
                     (too_small ? "; " + std::to_string(too_small) + " labels too small to read (< " + std::to_string(min_label_px) + " px)" : "") +
                     (deblur > 0 ? "; labels deconvolved for a blur of " + FormatFixed(deblur, 2) + " px" : ""));
   return refs;

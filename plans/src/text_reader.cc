@@ -157,8 +157,10 @@ std::string TextLineReader::Read(const cv::Mat1b& gray, const cv::Rect& box, dou
 }
 
 std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes,
-                                                  double target_height_px, double sharpen, double deblur_sigma) {
+                                                  double target_height_px, double sharpen, double deblur_sigma,
+                                                  std::vector<float>* confidence) {
   std::vector<std::string> out(boxes.size());
+  if (confidence) confidence->assign(boxes.size(), 0.0f);
   if (!started_ || boxes.empty()) return out;
   NoOpenMpTeam();
   constexpr int kMargin = 12;
@@ -190,7 +192,12 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
         // The crop the line's middle lies in (a line between crops belongs to none).
         for (size_t i = 0; i < boxes.size(); ++i)
           if (top[i] >= 0 && cy >= top[i] && cy < top[i] + crops[i].rows) {
+            const bool first = out[i].empty();
             out[i] += WithoutLineBreaks(std::unique_ptr<char[]>(it->GetUTF8Text(tesseract::RIL_TEXTLINE)));
+            if (confidence) {
+              const float c = it->Confidence(tesseract::RIL_TEXTLINE);
+              (*confidence)[i] = first ? c : std::min((*confidence)[i], c);
+            }
             break;
           }
       } while (it->Next(tesseract::RIL_TEXTLINE));

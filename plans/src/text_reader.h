@@ -31,9 +31,11 @@ class TextLineReader {
   /// one by one). Lines are told apart by where they lie on the page. Small blurred glyphs:
   /// `deblur_sigma` > 0: each box is first deconvolved (Richardson-Lucy, 20 iterations) for a
   /// Gaussian blur of that sigma (px) and then sharpened by an unsharp mask of 1 px, amount 2;
-  /// else `sharpen` > 0: sharpened by such a mask of that amount.
+  /// else `sharpen` > 0: sharpened by such a mask of that amount. `confidence`: each box's
+  /// Tesseract confidence (0-100; of its least confident line, 0 where none was read).
   std::vector<std::string> ReadLines(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes,
-                                     double target_height_px, double sharpen = 0, double deblur_sigma = 0);
+                                     double target_height_px, double sharpen = 0, double deblur_sigma = 0,
+                                     std::vector<float>* confidence = nullptr);
 
  private:
   std::string whitelist_;

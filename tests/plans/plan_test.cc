@@ -242,6 +242,32 @@ TEST(PlanStages, ARoomNumberNotOfThePlansSchemeIsLeftOut) {
   EXPECT_TRUE(said);
 }
 
+TEST(PlanStages, ANumberReadInTwoRoomsIsLeftOutOfBoth) {
+  // Five rooms E01, E02, E04, E06, the last "E01" again: one of the two is a misread, and Tesseract is as
+  // sure of both (printed alike), so neither is kept; said so.
+  cv::Mat3b img(800, 2100, cv::Vec3b(255, 255, 255));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 1875, 500), k, 16);
+  const std::vector<std::string> labels = {"E01", "E02", "E04", "E06", "E01"};
+  for (int i = 0; i < 5; ++i) {
+    if (i > 0) cv::line(img, cv::Point(100 + 375 * i, 100), cv::Point(100 + 375 * i, 600), k, 8);
+    cv::putText(img, labels[size_t(i)], cv::Point(160 + 375 * i, 380), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
+  }
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
+  ASSERT_EQ(fp.spaces.size(), 5u);
+  std::vector<std::string> refs = plans::ReadRoomNumbers(en, region, fp, 40.0, opt.min_label_px, &r);
+  std::sort(refs.begin(), refs.end());
+  EXPECT_EQ(refs, (std::vector<std::string>{"", "", "E02", "E04", "E06"}));
+  bool said = false;
+  for (const auto& f : r.findings())
+    said = said || (f.code == Code::kPlanOcrRead && f.message.find("2 reads left out: their number was read in another room too") != std::string::npos);
+  EXPECT_TRUE(said);
+}
+
 TEST(PlanStages, ALabelRunningIntoTheWallImageIsReadWhole) {
   // A label joined to a door's arc is taken into the wall image in part: the word found in
   // the free ink ends there, its box is run on along its rows over the ink (the label split
@@ -1881,6 +1907,16 @@ TEST(PlanPipeline, HeavilyBlurredRoomNumbersAreDeconvolvedBeforeTheyAreRead) {
   const EvalResult e = RunAndScore(9);
   ASSERT_GT(e.spaces.true_with_shown_ref, 60);
   EXPECT_GT(e.spaces.shown_ref_accuracy, 0.7);
+}
+
+TEST(PlanPipeline, ReadsOffTheSchemeAreReadAgainWithItsCharactersOnly) {
+  // Seed 13 (din, "A-017"): reads such as "A-O1I" or "A-0L7" the scheme's fit could not take
+  // were left out (0.71 of the 76 printed numbers right); read again with only the scheme's
+  // digits, dash and letters, 0.83, none given wrong.
+  const EvalResult e = RunAndScore(13);
+  ASSERT_GT(e.spaces.true_with_shown_ref, 70);
+  EXPECT_GT(e.spaces.shown_ref_accuracy, 0.78);
+  EXPECT_GT(e.spaces.ref_precision, 0.95);
 }
 
 TEST(PlanPipeline, GeneratedWorldIsGeoreferencedOnTheRightBuilding) {
