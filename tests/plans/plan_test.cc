@@ -216,56 +216,49 @@ TEST(PlanStages, RoomNumbersAreReadIntoTheirRooms) {
   EXPECT_EQ(sorted, (std::vector<std::string>{"2.041", "E17"}));
 }
 
+// Rooms in a row, 375 px wide at 40 px/m, each labelled with its text: the room numbers read,
+// sorted (empty where the rooms are not found); the stages' findings go to `r`.
+std::vector<std::string> ReadRoomsInARow(const std::vector<std::string>& labels, Report* r) {
+  const int n = int(labels.size());
+  cv::Mat3b img(700, 375 * n + 200, cv::Vec3b(255, 255, 255));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 375 * n, 500), k, 16);
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) cv::line(img, cv::Point(100 + 375 * i, 100), cv::Point(100 + 375 * i, 600), k, 8);
+    cv::putText(img, labels[size_t(i)], cv::Point(160 + 375 * i, 380), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
+  }
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, r);
+  EXPECT_EQ(fp.spaces.size(), labels.size());
+  if (fp.spaces.size() != labels.size()) return {};
+  std::vector<std::string> refs = plans::ReadRoomNumbers(en, region, fp, 40.0, opt.min_label_px, r);
+  std::sort(refs.begin(), refs.end());
+  return refs;
+}
+
+// Whether the OCR's finding says `text`.
+bool OcrSays(const Report& r, const std::string& text) {
+  for (const auto& f : r.findings())
+    if (f.code == Code::kPlanOcrRead && f.message.find(text) != std::string::npos) return true;
+  return false;
+}
+
 TEST(PlanStages, ARoomNumberNotOfThePlansSchemeIsLeftOut) {
   // Four rooms: three numbered E01-E03, the fourth "2.041" (a misread, as far as the plan's
   // scheme can tell): it is left out, and said so.
-  cv::Mat3b img(700, 1700, cv::Vec3b(255, 255, 255));
-  const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(100, 100, 1600 - 100, 500), k, 16);
-  const std::vector<std::string> labels = {"E01", "E02", "E03", "2.041"};
-  for (int i = 0; i < 4; ++i) {
-    if (i > 0) cv::line(img, cv::Point(100 + 375 * i, 100), cv::Point(100 + 375 * i, 600), k, 8);
-    cv::putText(img, labels[size_t(i)], cv::Point(160 + 375 * i, 380), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
-  }
-  ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(img, opt);
-  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
   Report r;
-  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
-  ASSERT_EQ(fp.spaces.size(), 4u);
-  std::vector<std::string> refs = plans::ReadRoomNumbers(en, region, fp, 40.0, opt.min_label_px, &r);
-  std::sort(refs.begin(), refs.end());
-  EXPECT_EQ(refs, (std::vector<std::string>{"", "E01", "E02", "E03"}));
-  bool said = false;
-  for (const auto& f : r.findings())
-    said = said || (f.code == Code::kPlanOcrRead && f.message.find("1 reads left out: not of the plan's numbering scheme A99") != std::string::npos);
-  EXPECT_TRUE(said);
+  EXPECT_EQ(ReadRoomsInARow({"E01", "E02", "E03", "2.041"}, &r), (std::vector<std::string>{"", "E01", "E02", "E03"}));
+  EXPECT_TRUE(OcrSays(r, "1 reads left out: not of the plan's numbering scheme A99"));
 }
 
 TEST(PlanStages, ANumberReadInTwoRoomsIsLeftOutOfBoth) {
-  // Five rooms E01, E02, E04, E06, the last "E01" again: one of the two is a misread, and Tesseract is as
-  // sure of both (printed alike), so neither is kept; said so.
-  cv::Mat3b img(800, 2100, cv::Vec3b(255, 255, 255));
-  const cv::Scalar k(0, 0, 0);
-  cv::rectangle(img, cv::Rect(100, 100, 1875, 500), k, 16);
-  const std::vector<std::string> labels = {"E01", "E02", "E04", "E06", "E01"};
-  for (int i = 0; i < 5; ++i) {
-    if (i > 0) cv::line(img, cv::Point(100 + 375 * i, 100), cv::Point(100 + 375 * i, 600), k, 8);
-    cv::putText(img, labels[size_t(i)], cv::Point(160 + 375 * i, 380), cv::FONT_HERSHEY_SIMPLEX, 2.0, k, 5, cv::LINE_AA);
-  }
-  ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(img, opt);
-  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  // Five rooms E01, E02, E04, E06, the last "E01" again: one of the two is a misread, and
+  // Tesseract is as sure of both (printed alike), so neither is kept; said so.
   Report r;
-  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 40.0, opt, &r);
-  ASSERT_EQ(fp.spaces.size(), 5u);
-  std::vector<std::string> refs = plans::ReadRoomNumbers(en, region, fp, 40.0, opt.min_label_px, &r);
-  std::sort(refs.begin(), refs.end());
-  EXPECT_EQ(refs, (std::vector<std::string>{"", "", "E02", "E04", "E06"}));
-  bool said = false;
-  for (const auto& f : r.findings())
-    said = said || (f.code == Code::kPlanOcrRead && f.message.find("2 reads left out: their number was read in another room too") != std::string::npos);
-  EXPECT_TRUE(said);
+  EXPECT_EQ(ReadRoomsInARow({"E01", "E02", "E04", "E06", "E01"}, &r), (std::vector<std::string>{"", "", "E02", "E04", "E06"}));
+  EXPECT_TRUE(OcrSays(r, "2 reads left out: their number was read in another room too"));
 }
 
 TEST(PlanStages, ALabelRunningIntoTheWallImageIsReadWhole) {
@@ -1891,31 +1884,35 @@ TEST(PlanPipeline, ThePlanIsFoundOnASheetHungBetweenAPillarAndTwoBands) {
   EXPECT_GT(e.spaces.recall, 0.9);
 }
 
+// A generated world's plan scored, its printed room numbers more than `printed`, and more than
+// `accuracy` of them read right.
+EvalResult ExpectRoomNumbersRead(uint64_t seed, int printed, double accuracy) {
+  const EvalResult e = RunAndScore(seed);
+  EXPECT_GT(e.spaces.true_with_shown_ref, printed);
+  EXPECT_GT(e.spaces.shown_ref_accuracy, accuracy);
+  return e;
+}
+
 TEST(PlanPipeline, SmallBlurredRoomNumbersAreRead) {
   // Seed 14 (fr): its 69 room numbers are printed 8-10 px high and blurred by the photo.
   // Read as they are, 0.28 of them came out right (an E dropped, 1 for I); sharpened before
   // scaling, fitted to the plan's scheme, 0.90.
-  const EvalResult e = RunAndScore(14);
-  ASSERT_GT(e.spaces.true_with_shown_ref, 60);
-  EXPECT_GT(e.spaces.shown_ref_accuracy, 0.8);
+  ExpectRoomNumbersRead(14, 60, 0.8);
 }
 
 TEST(PlanPipeline, HeavilyBlurredRoomNumbersAreDeconvolvedBeforeTheyAreRead) {
   // Seed 9 (din): its 65 room numbers ("B-012") are 9 px high on a photo blurred by a
   // Gaussian of 1.2 px; sharpened, the glyphs stayed blobs and 1 in 65 was read right. Each
   // label is deconvolved for the blur measured across the drawing's edges first: 0.83.
-  const EvalResult e = RunAndScore(9);
-  ASSERT_GT(e.spaces.true_with_shown_ref, 60);
-  EXPECT_GT(e.spaces.shown_ref_accuracy, 0.7);
+  ExpectRoomNumbersRead(9, 60, 0.7);
 }
 
 TEST(PlanPipeline, ReadsOffTheSchemeAreReadAgainWithItsCharactersOnly) {
-  // Seed 13 (din, "A-017"): reads such as "A-O1I" or "A-0L7" the scheme's fit could not take
-  // were left out (0.71 of the 76 printed numbers right); read again with only the scheme's
-  // digits, dash and letters, 0.83, none given wrong.
-  const EvalResult e = RunAndScore(13);
-  ASSERT_GT(e.spaces.true_with_shown_ref, 70);
-  EXPECT_GT(e.spaces.shown_ref_accuracy, 0.78);
+  // Seed 13 (din, "E07"): reads with a stray mark of the blur at an end ("EO7.", "E14-",
+  // "-E46") are no room numbers the scheme's fit could take, and were left out (0.71 of the
+  // 76 printed numbers right); read again with only the scheme's characters (the digits and
+  // E, no separator), 0.83, none given wrong.
+  const EvalResult e = ExpectRoomNumbersRead(13, 70, 0.78);
   EXPECT_GT(e.spaces.ref_precision, 0.95);
 }
 
