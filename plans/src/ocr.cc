@@ -30,6 +30,11 @@ bool LooksLikeRoomNumber(const std::string& s) {
   return digits >= 1 && !IsSeparator(s.front()) && !IsSeparator(s.back());
 }
 
+std::string WithoutSpaces(std::string s) {
+  s.erase(std::remove_if(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), s.end());
+  return s;
+}
+
 // A room number's shape: digits as '9', letters as 'A', separators as they are.
 std::string Shape(const std::string& s) {
   std::string out = s;
@@ -219,9 +224,7 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
     digit[i] = '9';
     if (letters.size() >= 4 && 10 * confusable >= 8 * n && shapes.count(digit) && shapes[digit] >= 3) best = digit;
   }
-  std::optional<SchemeFitter> chosen;
-  chosen.emplace(best, *reads, shapes[best]);
-  const SchemeFitter& fitter = *chosen;
+  const SchemeFitter fitter(best, *reads, shapes[best]);
   const std::string& scheme = fitter.scheme();
   const int exact = fitter.exact();
   if (scheme_out) *scheme_out = scheme;
@@ -444,8 +447,7 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
     if (got[1].size() != dealt[1].size()) got[1] = reader.ReadLines(e.gray, dealt[1], kLabelHeightPx, kSharpen, deblur, &sure[1]);
     for (size_t k = 0; k < word_boxes.size(); ++k) texts[k] = got[k % 2][k / 2], confidence[k] = sure[k % 2][k / 2];
   }
-  for (auto& t : texts)
-    t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), t.end());
+  for (auto& t : texts) t = WithoutSpaces(t);
   std::string scheme;
   int fitted = FitToNumberingScheme(&texts, &scheme);
   // The reads the scheme does not take are read again with only the scheme's characters
@@ -470,12 +472,11 @@ std::vector<std::string> ReadRoomNumbers(const Enhanced& e, const PlanRegion& pr
       std::vector<std::string> second_reads = reader.ReadLines(e.gray, again, kLabelHeightPx, kSharpen, deblur, &second_sure);
       reader.SetWhitelist(kRoomNumberAlphabet);
       for (size_t j = 0; j < which.size(); ++j) {
-        std::string& t = second_reads[j];
-        t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }), t.end());
+        const std::string t = WithoutSpaces(second_reads[j]);
         if (!t.empty()) texts[which[j]] = t, confidence[which[j]] = second_sure[j], ++reread;
       }
       scheme.clear();
-      fitted = FitToNumberingScheme(&texts, &scheme);
+      fitted += FitToNumberingScheme(&texts, &scheme);
     }
   }
   // A read the plan's numbering scheme does not bear out is left out: a wrong room number is

@@ -183,6 +183,7 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
   api_->SetImage(page.data, page.cols, page.rows, 1, int(page.step));
   api_->SetSourceResolution(300);
   if (api_->Recognize(nullptr) == 0) {
+    std::vector<int> lines(boxes.size(), 0);  // the lines found in each box so far
     std::unique_ptr<tesseract::ResultIterator> it(api_->GetIterator());
     if (it) {
       do {
@@ -192,11 +193,10 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
         // The crop the line's middle lies in (a line between crops belongs to none).
         for (size_t i = 0; i < boxes.size(); ++i)
           if (top[i] >= 0 && cy >= top[i] && cy < top[i] + crops[i].rows) {
-            const bool first = out[i].empty();
             out[i] += WithoutLineBreaks(std::unique_ptr<char[]>(it->GetUTF8Text(tesseract::RIL_TEXTLINE)));
             if (confidence) {
               const float c = it->Confidence(tesseract::RIL_TEXTLINE);
-              (*confidence)[i] = first ? c : std::min((*confidence)[i], c);
+              (*confidence)[i] = lines[i]++ ? std::min((*confidence)[i], c) : c;
             }
             break;
           }
