@@ -1128,13 +1128,17 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
           // times the labels' spacing runs along a corridor that joins the two rooms.
           const double spacing = along_x ? centre(qb).x - centre(qa).x : centre(qb).y - centre(qa).y;
           const int max_run = int(3.5 * spacing);
+          auto run_fits = [&](int a0, int a1) { return a1 - a0 + 1 >= min_run && a1 - a0 + 1 <= max_run; };
           auto span = [&](int c, int* a0, int* a1) {
             if (!free_at(c, mid_across)) return false;
             *a0 = *a1 = mid_across;
             while (free_at(c, *a0 - 1)) --*a0;
             while (free_at(c, *a1 + 1)) ++*a1;
-            const int len = *a1 - *a0 + 1;
-            return len >= min_run && len <= max_run;
+            return run_fits(*a0, *a1);
+          };
+          auto cut = [&](int c, int a0, int a1) {  // across the axis at c, from a0 to a1
+            for (int t = a0; t <= a1; ++t) cuts(along_x ? t : c, along_x ? c : t) = 255;
+            cut_here = true;
           };
           if (stub >= 0) {
             // On the stub's line: from its end (the first free pixel on it beside the
@@ -1148,9 +1152,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
             int to = from;
             while (free_at(stub, to + dir)) to += dir;
             const int a0 = std::min(from, to), a1 = std::max(from, to);
-            if (a1 - a0 + 1 < min_run || a1 - a0 + 1 > max_run) continue;
-            for (int t = a0; t <= a1; ++t) cuts(along_x ? t : stub, along_x ? stub : t) = 255;
-            cut_here = true;
+            if (run_fits(a0, a1)) cut(stub, a0, a1);
             continue;
           }
           // Signal colours (a route line along a corridor) are no partition's remains: taken
@@ -1186,8 +1188,7 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
             int a0, a1;
             if (span(c, &a0, &a1)) best = c, best_a0 = a0, best_a1 = a1;
           }
-          for (int t = best_a0; t <= best_a1; ++t) cuts(along_x ? t : best, along_x ? best : t) = 255;
-          cut_here = true;
+          cut(best, best_a0, best_a1);
         }
       if (cut_here) ++*split, any = true;
     }
