@@ -271,13 +271,16 @@ double EdgeBlurSigma(const cv::Mat1b& gray, const cv::Rect& roi_in) {
   std::vector<double> sigmas;
   for (int y = kReach + 2; y < g.rows - kReach - 2; ++y)
     for (int x = kReach + 2; x < g.cols - kReach - 2; ++x) {
+      // (Squared magnitudes: the Sobel's eighths square exactly, and most pixels are paper.)
       const float dx = gx(y, x), dy = gy(y, x);
-      const float m = std::hypot(dx, dy);
-      if (m < 10) continue;
+      const float m2 = dx * dx + dy * dy;
+      if (m2 < 100) continue;
+      const float m = std::sqrt(m2);
       const double ux = dx / m, uy = dy / m;
       // The edge's middle: the slope peaks here along the gradient.
       const int sx = int(std::lround(ux)), sy = int(std::lround(uy));
-      if (std::hypot(gx(y + sy, x + sx), gy(y + sy, x + sx)) > m || std::hypot(gx(y - sy, x - sx), gy(y - sy, x - sx)) >= m) continue;
+      auto m2_at = [&](int yy, int xx) { return gx(yy, xx) * gx(yy, xx) + gy(yy, xx) * gy(yy, xx); };
+      if (m2_at(y + sy, x + sx) > m2 || m2_at(y - sy, x - sx) >= m2) continue;
       double p[2 * kReach + 1];
       for (int t = -kReach; t <= kReach; ++t) p[t + kReach] = at(x + t * ux, y + t * uy);
       const double lo = (p[0] + p[1] + p[2]) / 3, hi = (p[2 * kReach] + p[2 * kReach - 1] + p[2 * kReach - 2]) / 3;
