@@ -325,15 +325,40 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   const int margin = int(0.01 * long_side);
   // Score: ink times the number of enclosed cells (rooms). A legend, a title block or an
   // instruction panel has much text and few cells; a floor plan has many.
+  //
+  // A structure with no cells is a solid bar of text, or a plan drawn so small that the
+  // closing shut its rooms (a long narrow building at 10 px/m, rooms of 30 px: it lost to a
+  // legend's table of cells or to a title of bold glyphs with more ink, seeds 101, 122, 139).
+  // Its cells are counted again on its ink closed over a third of the size, holes down to a
+  // quarter, each rimmed by drawn lines: 60 % of the pixels round it ink (a room's walls
+  // with a door gap: 0.57-0.87; the gaps that closed words of a panel's text leave between
+  // its lines are rimmed by glyph edges and the paper between them, 0.31-0.53, seed 65).
+  const int kc_fine = std::max(3, int(0.004 * long_side)) | 1;
+  const double total_px = double(labels.total());
   auto cells = [&](int i) {
     const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
-    cv::Mat1b m = labels(bb) == i;
+    const cv::Mat1b mine = labels(bb) == i;
     std::vector<std::vector<cv::Point>> cs;
     std::vector<cv::Vec4i> hier;
-    cv::findContours(m, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+    cv::findContours(mine.clone(), cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
     int n = 0;
     for (size_t c = 0; c < cs.size(); ++c)
-      if (hier[c][3] >= 0 && cv::contourArea(cs[c]) > 0.0004 * double(labels.total())) ++n;
+      if (hier[c][3] >= 0 && cv::contourArea(cs[c]) > 0.0004 * total_px) ++n;
+    if (n > 0) return n;
+    cv::Mat1b fine;
+    cv::morphologyEx(e.dark(bb), fine, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kc_fine, kc_fine)));
+    fine &= mine;
+    cv::findContours(fine, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+    for (size_t c = 0; c < cs.size(); ++c) {
+      if (hier[c][3] < 0 || cv::contourArea(cs[c]) <= 0.0001 * total_px) continue;
+      const cv::Rect hb = Padded(cv::boundingRect(cs[c]), 4, bb.size());
+      cv::Mat1b hole = cv::Mat1b::zeros(hb.size()), rim;
+      cv::drawContours(hole, cs, int(c), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -hb.tl());
+      cv::erode(hole, hole, cv::Mat());  // (the contour's own pixels are the closed ink's)
+      cv::dilate(hole, rim, cv::Mat(), cv::Point(-1, -1), 3);
+      rim &= ~hole;
+      n += cv::countNonZero(rim & e.dark(bb)(hb)) >= 0.6 * cv::countNonZero(rim);
+    }
     return n;
   };
   std::vector<int> order;

@@ -391,6 +391,35 @@ cv::Mat3b SheetWithPlan() {
   return img;
 }
 
+TEST(PlanStages, ALongNarrowPlanDrawnSmallIsFoundBesideItsTitleAndLegend) {
+  // A sheet 2400 px across: a bold title, a legend table of ten framed cells, and a building
+  // 60 m x 8 m drawn at 10 px/m, rooms 35 x 30 px off a corridor. The metre-sized closing
+  // that finds the drawings shuts its rooms: counted on its ink closed finer, the plan's
+  // rooms outweigh the legend's cells and the title's ink. (A panel of text: the pipeline
+  // test on seed 65.)
+  cv::Mat3b img(1700, 2400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::putText(img, "EVACUATION PLAN", cv::Point(500, 170), cv::FONT_HERSHEY_SIMPLEX, 4.0, k, 22, cv::LINE_AA);
+  cv::rectangle(img, cv::Rect(1500, 700, 700, 800), k, 3);
+  for (int r = 1; r < 5; ++r) cv::line(img, cv::Point(1500, 700 + 160 * r), cv::Point(2200, 700 + 160 * r), k, 3);
+  cv::line(img, cv::Point(1850, 700), cv::Point(1850, 1500), k, 3);
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 2; ++c) cv::circle(img, cv::Point(1580 + 350 * c, 780 + 160 * r), 30, k, cv::FILLED);
+  const cv::Rect plan(700, 450, 80, 600);
+  cv::rectangle(img, plan, k, 5);
+  for (const int x : {730, 750}) cv::line(img, cv::Point(x, 450), cv::Point(x, 1050), k, 2);  // the corridor
+  for (int y = 485; y < 1050; y += 35) {
+    cv::line(img, cv::Point(700, y), cv::Point(715, y), k, 2);  // each room's wall, a door gap in it
+    cv::line(img, cv::Point(724, y), cv::Point(730, y), k, 2);
+    cv::line(img, cv::Point(750, y), cv::Point(780, y), k, 2);
+  }
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  EXPECT_GT((region.box & plan).area(), 0.9 * plan.area()) << region.box;
+  EXPECT_LT(region.box.area(), 1.3 * plan.area()) << region.box;
+}
+
 TEST(PlanStages, NorthArrowGivesTheSheetsNorth) {
   for (double deg : {0.0, 37.0, 90.0, 165.0, 200.0, 271.0}) {
     cv::Mat3b img = SheetWithPlan();
@@ -1874,6 +1903,25 @@ TEST(PlanPipeline, ASimplifiedOutlineDoesNotCrossItselfAndLoseAPartOfItsSpace) {
   const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
   EXPECT_LT(e.boundary_rms_m, 0.3);
   EXPECT_GT(e.spaces.recall, 0.9);
+}
+
+TEST(PlanPipeline, ALongNarrowBuildingDrawnSmallIsFoundBesideItsTitle) {
+  // Seed 139 (ru): a building 12 m x 83 m drawn at 11 px/m; the closing that finds the
+  // drawings shut its rooms, and the title's bold glyphs, more ink, were taken for the plan
+  // (0 of 29 spaces). Its rooms counted on its ink closed finer: the plan.
+  const EvalResult e = RunAndScore(139);
+  EXPECT_LT(e.centroid_error_m, 0.5);
+  EXPECT_GT(e.spaces.recall, 0.8);
+}
+
+TEST(PlanPipeline, APanelOfTextIsNoPlanDrawnSmall) {
+  // Seed 65 (din): a building 10 m x 96 m at 11.6 px/m, one cell at the coarse closing; the
+  // instruction panel beside it none, and at the finer closing eleven gaps between its lines
+  // of text, rimmed by glyph edges and paper (a third to a half of the rim ink): no rooms,
+  // and the plan stays the plan (counted as rooms, the panel was taken: 0 of 23 spaces).
+  const EvalResult e = RunAndScore(65);
+  EXPECT_LT(e.centroid_error_m, 0.5);
+  EXPECT_GT(e.spaces.recall, 0.7);
 }
 
 TEST(PlanPipeline, ThePlanIsFoundOnASheetHungBetweenAPillarAndTwoBands) {
