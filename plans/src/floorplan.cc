@@ -397,6 +397,29 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   pr.exterior_wall_px = std::max(3.0, 2 * half_thick);
   pr.px_per_m_estimate = pr.exterior_wall_px / opt.exterior_wall_m;
   TrimThinInkPanels(&pr, long_side, kc0);
+  {
+    // A wing whose ink the closing did not join to the rest (a corridor wider than the
+    // closing along its side, its ends open to the other wings' corridors: seed 91, the base
+    // of a U, 3 of 22 spaces found) lies in the plan's box, beside it: a structure of a
+    // twentieth of the plan's ink at least, its box mostly (80 %) within the plan's, its ink
+    // within three closings of the plan's, is the plan's too. (After the panels beside the
+    // plan are cut off: the text inside a panel's frame lies in the box until then. A panel
+    // set in the notch of an L would be taken in.)
+    const cv::Rect box = pr.box;
+    cv::Mat1b near;
+    cv::dilate(pr.region(box), near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(6 * kc0 + 1, 6 * kc0 + 1)));
+    for (int i : order) {
+      if (i == main || ink[size_t(i)] < 0.05 * ink[size_t(main)]) continue;
+      const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+      const cv::Rect in = bb & box;
+      if (in.area() < 0.8 * bb.area()) continue;
+      if (cv::countNonZero((labels(in) == i) & near(in - box.tl())) == 0) continue;
+      const cv::Mat1b wing = labels == i;
+      pr.region |= wing;
+      pr.raw |= e.dark & wing;
+      pr.box |= bb;
+    }
+  }
   // The first footprint guess: the region closed over about 2.5 m (exits, rows of windows),
   // its outer contour.
   {

@@ -1924,6 +1924,15 @@ TEST(PlanPipeline, APanelOfTextIsNoPlanDrawnSmall) {
   EXPECT_GT(e.spaces.recall, 0.7);
 }
 
+TEST(PlanPipeline, AWingTheClosingLeftApartIsThePlansToo) {
+  // Seed 91 (ru): the base of a U, its corridor wider than the closing that finds the
+  // drawings and open at both ends to the wings' corridors, was a structure of its own and
+  // left out of the plan (3 of 22 spaces matched; the outline fitted no footprint).
+  const EvalResult e = RunAndScore(91);
+  EXPECT_LT(e.centroid_error_m, 0.5);
+  EXPECT_GT(e.spaces.recall, 0.9);
+}
+
 TEST(PlanPipeline, ThePlanIsFoundOnASheetHungBetweenAPillarAndTwoBands) {
   // Seed 72: the wall stretch round the sheet was taken for the board (0 of 22 spaces, the
   // footprint matched on a building 120 m away).
