@@ -384,6 +384,36 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   if (pr.box.width < 0.08 * e.dark.cols && pr.box.height < 0.08 * e.dark.rows)
     throw InputError("no plan drawing found on the sheet (the largest drawing is too small)");
   pr.region = labels == main;
+  {
+    // Two wings side by side along a corridor wider than the closing, open at its ends
+    // (exits at both): each row of rooms is a structure of its own, and the plan was half a
+    // building (seeds 183, 184, 189: 0 of 14-17 spaces, no footprint fitted). A structure
+    // beside the plan (its ink within three closings of the plan's), with a fifth of its ink
+    // at least and two cells of its own, along most of the plan's side (its extent along
+    // that side within the plan's by 80 %, and half the plan's at least) is the plan's other
+    // wing.
+    // (Before the panels are cut: a framed panel of thin lines so close is cut off below.)
+    const cv::Rect box = pr.box;
+    cv::Mat1b near;
+    const cv::Rect reach = Padded(box, 3 * kc0, labels.size());
+    cv::dilate(pr.region(reach), near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(6 * kc0 + 1, 6 * kc0 + 1)));
+    auto overlap = [](int a0, int a1, int b0, int b1) { return std::max(0, std::min(a1, b1) - std::max(a0, b0)); };
+    for (int i : order) {
+      if (i == main || ink[size_t(i)] < 0.2 * ink[size_t(main)]) continue;
+      const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+      if ((bb & box).area() >= 0.8 * bb.area()) continue;  // inside the plan's box: below
+      const int ox = overlap(bb.x, bb.br().x, box.x, box.br().x), oy = overlap(bb.y, bb.br().y, box.y, box.br().y);
+      // (Its depth off that side near the plan's: a title above the plan is as close and as
+      // long, and the real simple_capture's counts a cell.)
+      const bool along_x = ox >= 0.8 * bb.width && ox >= 0.5 * box.width && bb.height >= 0.4 * box.height;
+      const bool along_y = oy >= 0.8 * bb.height && oy >= 0.5 * box.height && bb.width >= 0.4 * box.width;
+      if (!(along_x || along_y) || cells(i) < 2) continue;
+      const cv::Rect in = bb & reach;
+      if (in.area() <= 0 || cv::countNonZero((labels(in) == i) & near(in - reach.tl())) == 0) continue;
+      pr.region |= labels == i;
+      pr.box |= bb;
+    }
+  }
   pr.raw = e.dark & pr.region;
   // Scale prior: the thickest strokes are exterior walls.
   cv::Mat1f dt;

@@ -420,6 +420,31 @@ TEST(PlanStages, ALongNarrowPlanDrawnSmallIsFoundBesideItsTitleAndLegend) {
   EXPECT_LT(region.box.area(), 1.3 * plan.area()) << region.box;
 }
 
+TEST(PlanStages, TwoRowsOfRoomsAlongAWideCorridorOpenAtItsEndsAreOnePlan) {
+  // Two rows of rooms along a corridor 100 px wide (the region's closing is 29 px here),
+  // open at both ends (exits): each row is an ink structure of its own, and the plan was one
+  // row. The other row beside it joins; the title above, as close and as long, does not.
+  cv::Mat3b img(1700, 2400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0);
+  cv::putText(img, "EVACUATION PLAN", cv::Point(560, 360), cv::FONT_HERSHEY_SIMPLEX, 3.0, k, 14, cv::LINE_AA);
+  for (const auto& [y0, y1] : {std::pair{420, 800}, std::pair{900, 1280}}) {
+    cv::rectangle(img, cv::Rect(300, y0, 1800, y1 - y0), k, 14);
+    const int door_y = y0 == 420 ? 800 : 900;  // the doors in the corridor's wall
+    cv::rectangle(img, cv::Rect(301, door_y - 7, 1798, 14), cv::Scalar(250, 250, 250), cv::FILLED);
+    for (int x = 300; x < 2100; x += 300) {
+      cv::line(img, cv::Point(x, y0), cv::Point(x, y1), k, 8);
+      cv::line(img, cv::Point(x, door_y), cv::Point(x + 200, door_y), k, 14);  // a door of 100 px
+    }
+    cv::line(img, cv::Point(2100, y0), cv::Point(2100, y1), k, 14);
+  }
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  EXPECT_LT(region.box.y, 430) << region.box;
+  EXPECT_GT(region.box.br().y, 1270) << region.box;
+  EXPECT_GT(region.box.y, 380) << "the title is no part of the plan: " << region.box;
+}
+
 TEST(PlanStages, NorthArrowGivesTheSheetsNorth) {
   for (double deg : {0.0, 37.0, 90.0, 165.0, 200.0, 271.0}) {
     cv::Mat3b img = SheetWithPlan();
@@ -1929,6 +1954,14 @@ TEST(PlanPipeline, AWingTheClosingLeftApartIsThePlansToo) {
   // drawings and open at both ends to the wings' corridors, was a structure of its own and
   // left out of the plan (3 of 22 spaces matched; the outline fitted no footprint).
   const EvalResult e = RunAndScore(91);
+  EXPECT_LT(e.centroid_error_m, 0.5);
+  EXPECT_GT(e.spaces.recall, 0.9);
+}
+
+TEST(PlanPipeline, TheOtherRowOfRoomsAcrossAWideCorridorIsThePlansToo) {
+  // Seed 184 (cad): two rows of rooms along a corridor wider than the region's closing, with
+  // exits at both ends; one row was the plan (0 of 14 spaces matched, no footprint fitted).
+  const EvalResult e = RunAndScore(184);
   EXPECT_LT(e.centroid_error_m, 0.5);
   EXPECT_GT(e.spaces.recall, 0.9);
 }
