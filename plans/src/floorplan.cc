@@ -326,13 +326,17 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   // Score: ink times the number of enclosed cells (rooms). A legend, a title block or an
   // instruction panel has much text and few cells; a floor plan has many.
   //
-  // A structure with no cells is a solid bar of text, or a plan drawn so small that the
-  // closing shut its rooms (a long narrow building at 10 px/m, rooms of 30 px: it lost to a
-  // legend's table of cells or to a title of bold glyphs with more ink, seeds 101, 122, 139).
-  // Its cells are counted again on its ink closed over a third of the size, holes down to a
-  // quarter, each rimmed by drawn lines: 60 % of the pixels round it ink (a room's walls
-  // with a door gap: 0.57-0.87; the gaps that closed words of a panel's text leave between
-  // its lines are rimmed by glyph edges and the paper between them, 0.31-0.53, seed 65).
+  // A structure with no cells or nearly none is a solid bar of text, or a plan drawn so
+  // small that the closing shut its rooms (a long narrow building at 10 px/m, rooms of 30 px,
+  // a stair hall left: it lost to a legend's table of cells or to a title of bold glyphs with
+  // more ink, seeds 101, 122, 139, 193). Its cells are counted again on its ink closed over a
+  // third of the size, holes down to a quarter, each rimmed by drawn lines: 60 % of the
+  // pixels round it ink (a room's walls with a door gap: 0.57-0.87; the gaps that closed
+  // words of a panel's text leave between its lines are rimmed by glyph edges and the paper
+  // between them, 0.31-0.53, seed 65). That count stands where it is over eight times the
+  // first: a bold title's glyphs hold some times its first count at the finer closing (5.5
+  // times on the real plan-evakuacii), a panel's framed boxes about three (simple_capture's,
+  // whose plan of two large rooms with open doorways counts one cell either way).
   const int kc_fine = std::max(3, int(0.004 * long_side)) | 1;
   const double total_px = double(labels.total());
   auto cells = [&](int i) {
@@ -344,13 +348,17 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     int n = 0;
     for (size_t c = 0; c < cs.size(); ++c)
       if (hier[c][3] >= 0 && cv::contourArea(cs[c]) > 0.0004 * total_px) ++n;
-    if (n > 0) return n;
+    const int coarse = n;
     cv::Mat1b fine;
     cv::morphologyEx(e.dark(bb), fine, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kc_fine, kc_fine)));
     fine &= mine;
     cv::findContours(fine, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
-    for (size_t c = 0; c < cs.size(); ++c) {
-      if (hier[c][3] < 0 || cv::contourArea(cs[c]) <= 0.0001 * total_px) continue;
+    std::vector<size_t> candidates;
+    for (size_t c = 0; c < cs.size(); ++c)
+      if (hier[c][3] >= 0 && cv::contourArea(cs[c]) > 0.0001 * total_px) candidates.push_back(c);
+    if (int(candidates.size()) <= 8 * coarse) return coarse;
+    n = 0;
+    for (const size_t c : candidates) {
       const cv::Rect hb = Padded(cv::boundingRect(cs[c]), 4, bb.size());
       cv::Mat1b hole = cv::Mat1b::zeros(hb.size()), rim;
       cv::drawContours(hole, cs, int(c), 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -hb.tl());
@@ -359,7 +367,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
       rim &= ~hole;
       n += cv::countNonZero(rim & e.dark(bb)(hb)) >= 0.6 * cv::countNonZero(rim);
     }
-    return n;
+    return n > 8 * coarse ? n : coarse;
   };
   std::vector<int> order;
   for (int i = 1; i < nl; ++i) order.push_back(i);

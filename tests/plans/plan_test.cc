@@ -1939,6 +1939,15 @@ TEST(PlanPipeline, ALongNarrowBuildingDrawnSmallIsFoundBesideItsTitle) {
   EXPECT_GT(e.spaces.recall, 0.8);
 }
 
+TEST(PlanPipeline, ALongNarrowPlanWithOneLargeSpaceLeftIsFoundBesideTheLegend) {
+  // Seed 193 (din): a building 13 m x 89 m at 15 px/m; the closing that finds the drawings
+  // left it one cell, the legend beside it four: the legend and the inset map were taken for
+  // the plan (0 of 39 spaces). At the finer closing the plan shows 41 cells.
+  const EvalResult e = RunAndScore(193);
+  EXPECT_LT(e.centroid_error_m, 0.5);
+  EXPECT_GT(e.spaces.recall, 0.9);
+}
+
 TEST(PlanPipeline, APanelOfTextIsNoPlanDrawnSmall) {
   // Seed 65 (din): a building 10 m x 96 m at 11.6 px/m, one cell at the coarse closing; the
   // instruction panel beside it none, and at the finer closing eleven gaps between its lines
