@@ -323,6 +323,9 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     for (int x = 0; x < labels.cols; ++x)
       if (e.dark(y, x)) ++ink[size_t(labels(y, x))];
   const int margin = int(0.01 * long_side);
+  auto box_of = [&](int i) {
+    return cv::Rect(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+  };
   // Score: ink times the number of enclosed cells (rooms). A legend, a title block or an
   // instruction panel has much text and few cells; a floor plan has many.
   //
@@ -340,7 +343,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   const int kc_fine = std::max(3, int(0.004 * long_side)) | 1;
   const double total_px = double(labels.total());
   auto cells = [&](int i) {
-    const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect bb = box_of(i);
     const cv::Mat1b mine = labels(bb) == i;
     std::vector<std::vector<cv::Point>> cs;
     std::vector<cv::Vec4i> hier;
@@ -376,7 +379,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   int main = 0;
   double main_score = 0;
   for (int i : order) {
-    const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect bb = box_of(i);
     if (bb.x <= margin || bb.y <= margin || bb.br().x >= labels.cols - margin || bb.br().y >= labels.rows - margin) continue;
     // A drawing border (CAD sheets) spans the sheet; the plan sits inside it.
     if (bb.width > 0.85 * labels.cols && bb.height > 0.8 * labels.rows) continue;
@@ -387,8 +390,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     }
   }
   if (main == 0 || ink[size_t(main)] < 0.001 * e.dark.total()) throw InputError("no plan drawing found on the sheet");
-  pr.box = cv::Rect(stats(main, cv::CC_STAT_LEFT), stats(main, cv::CC_STAT_TOP), stats(main, cv::CC_STAT_WIDTH),
-                    stats(main, cv::CC_STAT_HEIGHT));
+  pr.box = box_of(main);
   if (pr.box.width < 0.08 * e.dark.cols && pr.box.height < 0.08 * e.dark.rows)
     throw InputError("no plan drawing found on the sheet (the largest drawing is too small)");
   pr.region = labels == main;
@@ -399,8 +401,8 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     // beside the plan (its ink within three closings of the plan's), with a fifth of its ink
     // at least and two cells of its own, along most of the plan's side (its extent along
     // that side within the plan's by 80 %, and half the plan's at least) is the plan's other
-    // wing.
-    // (Before the panels are cut: a framed panel of thin lines so close is cut off below.)
+    // wing. (Before the panels are cut: a framed panel of thin lines so close is cut off
+    // below.)
     const cv::Rect box = pr.box;
     cv::Mat1b near;
     const cv::Rect reach = Padded(box, 3 * kc0, labels.size());
@@ -408,7 +410,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     auto overlap = [](int a0, int a1, int b0, int b1) { return std::max(0, std::min(a1, b1) - std::max(a0, b0)); };
     for (int i : order) {
       if (i == main || ink[size_t(i)] < 0.2 * ink[size_t(main)]) continue;
-      const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+      const cv::Rect bb = box_of(i);
       if ((bb & box).area() >= 0.8 * bb.area()) continue;  // inside the plan's box: below
       const int ox = overlap(bb.x, bb.br().x, box.x, box.br().x), oy = overlap(bb.y, bb.br().y, box.y, box.br().y);
       // (Its depth off that side near the plan's: a title above the plan is as close and as
@@ -448,7 +450,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     cv::dilate(pr.region(box), near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(6 * kc0 + 1, 6 * kc0 + 1)));
     for (int i : order) {
       if (i == main || ink[size_t(i)] < 0.05 * ink[size_t(main)]) continue;
-      const cv::Rect bb(stats(i, cv::CC_STAT_LEFT), stats(i, cv::CC_STAT_TOP), stats(i, cv::CC_STAT_WIDTH), stats(i, cv::CC_STAT_HEIGHT));
+      const cv::Rect bb = box_of(i);
       const cv::Rect in = bb & box;
       if (in.area() < 0.8 * bb.area()) continue;
       if (cv::countNonZero((labels(in) == i) & near(in - box.tl())) == 0) continue;

@@ -1930,22 +1930,26 @@ TEST(PlanPipeline, ASimplifiedOutlineDoesNotCrossItselfAndLoseAPartOfItsSpace) {
   EXPECT_GT(e.spaces.recall, 0.9);
 }
 
+// A generated world's plan found: its model within `centroid_m` of the truth, more than
+// `recall` of its spaces matched.
+void ExpectThePlanFound(uint64_t seed, double recall, double centroid_m = 0.5) {
+  const EvalResult e = RunAndScore(seed);
+  EXPECT_LT(e.centroid_error_m, centroid_m) << "seed " << seed;
+  EXPECT_GT(e.spaces.recall, recall) << "seed " << seed;
+}
+
 TEST(PlanPipeline, ALongNarrowBuildingDrawnSmallIsFoundBesideItsTitle) {
   // Seed 139 (ru): a building 12 m x 83 m drawn at 11 px/m; the closing that finds the
   // drawings shut its rooms, and the title's bold glyphs, more ink, were taken for the plan
   // (0 of 29 spaces). Its rooms counted on its ink closed finer: the plan.
-  const EvalResult e = RunAndScore(139);
-  EXPECT_LT(e.centroid_error_m, 0.5);
-  EXPECT_GT(e.spaces.recall, 0.8);
+  ExpectThePlanFound(139, 0.8);
 }
 
 TEST(PlanPipeline, ALongNarrowPlanWithOneLargeSpaceLeftIsFoundBesideTheLegend) {
   // Seed 193 (din): a building 13 m x 89 m at 15 px/m; the closing that finds the drawings
   // left it one cell, the legend beside it four: the legend and the inset map were taken for
   // the plan (0 of 39 spaces). At the finer closing the plan shows 41 cells.
-  const EvalResult e = RunAndScore(193);
-  EXPECT_LT(e.centroid_error_m, 0.5);
-  EXPECT_GT(e.spaces.recall, 0.9);
+  ExpectThePlanFound(193, 0.9);
 }
 
 TEST(PlanPipeline, APanelOfTextIsNoPlanDrawnSmall) {
@@ -1953,34 +1957,26 @@ TEST(PlanPipeline, APanelOfTextIsNoPlanDrawnSmall) {
   // instruction panel beside it none, and at the finer closing eleven gaps between its lines
   // of text, rimmed by glyph edges and paper (a third to a half of the rim ink): no rooms,
   // and the plan stays the plan (counted as rooms, the panel was taken: 0 of 23 spaces).
-  const EvalResult e = RunAndScore(65);
-  EXPECT_LT(e.centroid_error_m, 0.5);
-  EXPECT_GT(e.spaces.recall, 0.7);
+  ExpectThePlanFound(65, 0.7);
 }
 
 TEST(PlanPipeline, AWingTheClosingLeftApartIsThePlansToo) {
   // Seed 91 (ru): the base of a U, its corridor wider than the closing that finds the
   // drawings and open at both ends to the wings' corridors, was a structure of its own and
   // left out of the plan (3 of 22 spaces matched; the outline fitted no footprint).
-  const EvalResult e = RunAndScore(91);
-  EXPECT_LT(e.centroid_error_m, 0.5);
-  EXPECT_GT(e.spaces.recall, 0.9);
+  ExpectThePlanFound(91, 0.9);
 }
 
 TEST(PlanPipeline, TheOtherRowOfRoomsAcrossAWideCorridorIsThePlansToo) {
   // Seed 184 (cad): two rows of rooms along a corridor wider than the region's closing, with
   // exits at both ends; one row was the plan (0 of 14 spaces matched, no footprint fitted).
-  const EvalResult e = RunAndScore(184);
-  EXPECT_LT(e.centroid_error_m, 0.5);
-  EXPECT_GT(e.spaces.recall, 0.9);
+  ExpectThePlanFound(184, 0.9);
 }
 
 TEST(PlanPipeline, ThePlanIsFoundOnASheetHungBetweenAPillarAndTwoBands) {
   // Seed 72: the wall stretch round the sheet was taken for the board (0 of 22 spaces, the
   // footprint matched on a building 120 m away).
-  const EvalResult e = RunAndScore(72);
-  EXPECT_LT(e.centroid_error_m, 0.3);
-  EXPECT_GT(e.spaces.recall, 0.9);
+  ExpectThePlanFound(72, 0.9, 0.3);
 }
 
 // A generated world's plan scored, its printed room numbers more than `printed`, and more than
