@@ -73,7 +73,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanNoBuilding, "PLAN_NO_BUILDING", "no building drawing was found on the sheet"},
     {Code::kPlanNotGeoreferenced, "PLAN_NOT_GEOREFERENCED", "no OSM building fits the plan outline; the model is not georeferenced"},
     {Code::kPlanWallsBridged, "PLAN_WALLS_BRIDGED", "wall gaps (doors, symbols, text) were bridged"},
-    {Code::kPlanSpaceDropped, "PLAN_SPACE_DROPPED", "a region too small or outside the building was not taken as a space"},
+    {Code::kPlanSpaceDropped, "PLAN_SPACE_DROPPED", "a region too small, too narrow to walk in or outside the building was not taken as a space"},
     {Code::kPlanNoYouAreHere, "PLAN_NO_YOU_ARE_HERE", "no you-are-here marker was found"},
     {Code::kPlanRunnerUp, "PLAN_RUNNER_UP", "the second-best OSM building and its score"},
     {Code::kPlanStoreyHeightAssumed, "PLAN_STOREY_HEIGHT_ASSUMED", "no stairs were counted; the default storey height is used"},

@@ -28,6 +28,7 @@ void ExtractOptions::Check() const {
   IK_CHECK_GT(exterior_wall_m, 0);
   IK_CHECK_GT(max_bridge_gap_m, 0);
   IK_CHECK_GE(min_space_area_m2, 0);
+  IK_CHECK_GE(min_space_width_m, 0);
   IK_CHECK_GT(corridor_elongation, 1);
   IK_CHECK(min_label_px >= 4 && min_label_px <= 200);
   IK_CHECK(face_growth_px >= 0 && face_growth_px <= 10);
@@ -2687,7 +2688,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             grown(roi.y + y, roi.x + x) = region_of[size_t(glab(y, x))];
     }
   }
-  int dropped = 0, courtyards = 0, elevators = 0;
+  int dropped = 0, narrow = 0, courtyards = 0, elevators = 0;
   std::vector<int> space_of(size_t(n), -1);
   for (int i = 1; i < n; ++i) {
     const int area = ss(i, cv::CC_STAT_AREA);
@@ -2719,6 +2720,13 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     FloorPlanPx::SpacePx sp;
     sp.area_px = area;
     sp.width_px = 2 * maxv;
+    // A region no one fits in (narrower than half a metre everywhere) is no space: the strip
+    // of paper between the outer wall and a panel's frame printed just below it (real
+    // plan-evakuacii: 0.40 m wide along 15 m, and its windows taken for doors into it).
+    if (sp.width_px < opt.min_space_width_m * s) {
+      ++narrow;
+      continue;
+    }
     std::vector<std::vector<cv::Point>> cs;
     std::vector<cv::Vec4i> hier;
     cv::findContours(m | (grown(pad) == i), cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, pad.tl());
@@ -2764,6 +2772,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   if (report && dropped)
     report->Add(Code::kPlanSpaceDropped, Severity::kInfo, "spaces", "",
                 std::to_string(dropped) + " regions below " + FormatFixed(opt.min_space_area_m2, 2) + " m2 not taken as spaces");
+  if (report && narrow)
+    report->Add(Code::kPlanSpaceDropped, Severity::kInfo, "spaces", "",
+                std::to_string(narrow) + " regions narrower than " + FormatFixed(opt.min_space_width_m, 2) +
+                    " m everywhere not taken as spaces");
   if (report && elevators)
     report->Add(Code::kPlanElevators, Severity::kInfo, "spaces", "",
                 std::to_string(elevators) + " box(es) crossed corner to corner taken as elevators or shafts");

@@ -1378,6 +1378,25 @@ cv::Mat3b TwoRoomSheet() {
   return img;
 }
 
+TEST(PlanStages, AStripNoOneFitsInIsNoSpace) {
+  // Two rooms at 40 px/m, a line drawn 16 px (0.4 m) inside the lower outer wall along both:
+  // the strip between them, walled all round and over 1.2 m2, is no space (the strip of paper
+  // between the real plan-evakuacii's outer wall and a panel's frame, its windows then taken
+  // for doors into it). Said so.
+  cv::Mat3b img = TwoRoomSheet();
+  cv::line(img, cv::Point(300, 977), cv::Point(1500, 977), cv::Scalar(0, 0, 0), 6);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 2u);
+  bool said = false;
+  for (const auto& f : r.findings()) said = said || f.message.find("narrower than 0.50 m") != std::string::npos;
+  EXPECT_TRUE(said);
+  opt.min_space_width_m = 0;  // (without the rule: the strip, parted by the partition, is two spaces more)
+  EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 4u);
+}
+
 TEST(PlanPipeline, ANotchNarrowerThanAPixelIsNoRepair) {
   // A thin wedge of ink runs from the partition into the left room: the room's contour has a
   // notch only a few pixels wide, and moving its sides half a pixel out (to the pixel set's

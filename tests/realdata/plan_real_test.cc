@@ -70,6 +70,12 @@ TEST(PlanRealData, PanelsBelowTheRenderedPlanAreNoSpaces) {
   Report report;
   const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
   EXPECT_GT(report.Count(Code::kPlanPanelsCut), 0u);
+  // The strip of paper left between the outer wall and the panel's frame (0.40 m wide along
+  // the wall, its windows taken for doors into it) is no space.
+  bool strip = false;
+  for (const auto& f : report.findings())
+    strip = strip || (f.code == Code::kPlanSpaceDropped && f.message.find("narrower than") != std::string::npos);
+  EXPECT_TRUE(strip);
   ASSERT_EQ(r.building.storeys.size(), 1u);
   EXPECT_LE(r.building.storeys[0].spaces.size(), 30u);
   EXPECT_GE(r.building.storeys[0].spaces.size(), 20u);

@@ -41,6 +41,7 @@ struct ExtractOptions {
   double exterior_wall_m = 0.4;        ///< prior for the first scale estimate
   double max_bridge_gap_m = 1.75;      ///< door gaps, symbols over walls (headroom for scale error)
   double min_space_area_m2 = 1.2;
+  double min_space_width_m = 0.5;      ///< regions narrower than this everywhere are no spaces (slivers)
   double corridor_elongation = 4.5;    ///< area / width^2 above which a space is a corridor
   int min_label_px = 8;                ///< room labels lower than this (rectified px) are not read (~5 ms a label)
   bool split_at_labels = true;         ///< a region holding several room labels is cut between them
