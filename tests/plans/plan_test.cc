@@ -1385,16 +1385,16 @@ TEST(PlanStages, AStripNoOneFitsInIsNoSpace) {
   // for doors into it). Said so.
   cv::Mat3b img = TwoRoomSheet();
   cv::line(img, cv::Point(300, 977), cv::Point(1500, 977), cv::Scalar(0, 0, 0), 6);
-  ExtractOptions opt;
-  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::Enhanced en = plans::Enhance(img, {});
   Report r;
-  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
-  EXPECT_EQ(fp.spaces.size(), 2u);
-  bool said = false;
-  for (const auto& f : r.findings()) said = said || f.message.find("narrower than 0.50 m") != std::string::npos;
-  EXPECT_TRUE(said);
-  opt.min_space_width_m = 0;  // (without the rule: the strip, parted by the partition, is two spaces more)
-  EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 4u);
+  EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, {}), 40.0, {}, &r).spaces.size(), 2u);
+  const auto& fs = r.findings();
+  EXPECT_TRUE(std::any_of(fs.begin(), fs.end(), [](const auto& f) {
+    return f.code == Code::kPlanSpaceDropped && f.message.find("narrower than 0.50 m") != std::string::npos;
+  }));
+  ExtractOptions without;  // (the strip, parted by the partition, is two spaces more)
+  without.min_space_width_m = 0;
+  EXPECT_EQ(ExtractAt(img, 40.0, without).spaces.size(), 4u);
 }
 
 TEST(PlanPipeline, ANotchNarrowerThanAPixelIsNoRepair) {
