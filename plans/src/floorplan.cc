@@ -395,6 +395,17 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   if (pr.box.width < 0.08 * e.dark.cols && pr.box.height < 0.08 * e.dark.rows)
     throw InputError("no plan drawing found on the sheet (the largest drawing is too small)");
   pr.region = labels == main;
+  // The plan region dilated by three closings over `window` (the structures that come so
+  // near it are looked at to join it), and whether structure i's ink comes within it there.
+  auto near_region = [&](const cv::Rect& window) {
+    cv::Mat1b near;
+    cv::dilate(pr.region(window), near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(6 * kc0 + 1, 6 * kc0 + 1)));
+    return near;
+  };
+  auto comes_near = [&](int i, const cv::Mat1b& near, const cv::Rect& window) {
+    const cv::Rect in = box_of(i) & window;
+    return in.area() > 0 && cv::countNonZero((labels(in) == i) & near(in - window.tl())) > 0;
+  };
   {
     // Two wings side by side along a corridor wider than the closing, open at its ends
     // (exits at both): each row of rooms is a structure of its own, and the plan was half a
@@ -405,9 +416,8 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     // wing. (Before the panels are cut: a framed panel of thin lines so close is cut off
     // below.)
     const cv::Rect box = pr.box;
-    cv::Mat1b near;
     const cv::Rect reach = Padded(box, 3 * kc0, labels.size());
-    cv::dilate(pr.region(reach), near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(6 * kc0 + 1, 6 * kc0 + 1)));
+    const cv::Mat1b near = near_region(reach);
     auto overlap = [](int a0, int a1, int b0, int b1) { return std::max(0, std::min(a1, b1) - std::max(a0, b0)); };
     for (int i : order) {
       if (i == main || ink[size_t(i)] < 0.2 * ink[size_t(main)]) continue;
@@ -418,9 +428,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
       // long, and the real simple_capture's counts a cell.)
       const bool along_x = ox >= 0.8 * bb.width && ox >= 0.5 * box.width && bb.height >= 0.4 * box.height;
       const bool along_y = oy >= 0.8 * bb.height && oy >= 0.5 * box.height && bb.width >= 0.4 * box.width;
-      if (!(along_x || along_y) || cells(i) < 2) continue;
-      const cv::Rect in = bb & reach;
-      if (in.area() <= 0 || cv::countNonZero((labels(in) == i) & near(in - reach.tl())) == 0) continue;
+      if (!(along_x || along_y) || cells(i) < 2 || !comes_near(i, near, reach)) continue;
       pr.region |= labels == i;
       pr.box |= bb;
     }
@@ -447,14 +455,11 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     // plan are cut off: the text inside a panel's frame lies in the box until then. A panel
     // set in the notch of an L would be taken in.)
     const cv::Rect box = pr.box;
-    cv::Mat1b near;
-    cv::dilate(pr.region(box), near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(6 * kc0 + 1, 6 * kc0 + 1)));
+    const cv::Mat1b near = near_region(box);
     for (int i : order) {
       if (i == main || ink[size_t(i)] < 0.05 * ink[size_t(main)]) continue;
       const cv::Rect bb = box_of(i);
-      const cv::Rect in = bb & box;
-      if (in.area() < 0.8 * bb.area()) continue;
-      if (cv::countNonZero((labels(in) == i) & near(in - box.tl())) == 0) continue;
+      if ((bb & box).area() < 0.8 * bb.area() || !comes_near(i, near, box)) continue;
       const cv::Mat1b wing = labels == i;
       pr.region |= wing;
       pr.raw |= e.dark & wing;

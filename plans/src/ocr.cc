@@ -224,7 +224,8 @@ int FitToNumberingScheme(std::vector<std::string>* reads, std::string* scheme_ou
     digit[i] = '9';
     if (letters.size() >= 4 && 10 * confusable >= 8 * n && shapes.count(digit) && shapes[digit] >= 3) best = digit;
   }
-  const SchemeFitter fitter(best, *reads, shapes[best]);
+  // (The voted shape's fitter serves where no position was taken for a digit.)
+  const SchemeFitter fitter = best == voted.scheme() ? voted : SchemeFitter(best, *reads, shapes[best]);
   const std::string& scheme = fitter.scheme();
   const int exact = fitter.exact();
   if (scheme_out) *scheme_out = scheme;
