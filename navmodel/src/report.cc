@@ -91,6 +91,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanDoorsInferred, "PLAN_DOORS_INFERRED", "rooms that showed no door were given one (every room has a door): beneath a sign hung on their wall to a corridor, or where that wall is palest; such doors carry a lower confidence"},
     {Code::kPlanElevators, "PLAN_ELEVATORS", "boxes crossed corner to corner (an X, as plans draw lifts and shafts) were each taken as one space, an elevator (a shaft under 2.5 m2), not the four triangles the cross parts"},
     {Code::kPlanExitsMoved, "PLAN_EXITS_MOVED", "an exit found in the part of its gap that an exit sign hung over the outer wall leaves showing was moved beneath the sign"},
+    {Code::kPlanSheetFromLines, "PLAN_SHEET_FROM_LINES", "no closed outline round the sheet was found; its four sides were found as long straight edges, each ending in a corner, with darker background beyond"},
     {Code::kPlanCorridorsJoined, "PLAN_CORRIDORS_JOINED", "a bridge wider than a door with a corridor on either side was opened again: a corridor's mouth the bridging had taken for a gap in the other's wall"},
     {Code::kPlanSheetFrame, "PLAN_SHEET_FRAME", "the quadrilateral found was a frame round the sheet; the sheet inside it was cut out"},
     {Code::kPlanPanelsCut, "PLAN_PANELS_CUT", "thin-line panels (legend, instructions) closed into the plan region outside the building's shell were cut off it"},

@@ -233,6 +233,159 @@ cv::Rect PaperInsideFrame(const cv::Mat3b& rect) {
   return cv::Rect(l, t, rect.cols - l - r, rect.rows - t - b);
 }
 
+// A sheet whose outline no closed edge follows (a note pinned over the board's edge joins its
+// contour; a white board on a pale wall has its outline broken where the two meet): its four
+// sides are still long straight edges. Segments (LSD) are gathered into lines; any two lines
+// of each orientation bound a quad, taken where every side runs along an edge (half its
+// length, and half of each end's eighth: a corner where two edges meet, not two lines crossing
+// on the open wall) and the band outside each side, 3-6 % of the photo's long side out, is
+// background clearly darker than the quad's paper (on a scan a room drawn in thick walls has
+// paper beyond them). The largest such quad; its contour the edge pixels along its sides.
+bool QuadFromLines(const cv::Mat1b& gray, const cv::Mat1b& edges, double min_area,
+                   std::vector<cv::Point>* quad, std::vector<cv::Point>* contour) {
+  const double long_side = std::max(gray.cols, gray.rows);
+  struct Cluster {
+    cv::Point2d p, d;
+    std::vector<std::pair<double, double>> spans;
+    double cover = 0;
+  };
+  std::vector<cv::Vec4f> segs;
+  cv::createLineSegmentDetector(cv::LSD_REFINE_STD)->detect(gray, segs);
+  auto seg_len = [](const cv::Vec4f& s) { return std::hypot(s[2] - s[0], s[3] - s[1]); };
+  std::stable_sort(segs.begin(), segs.end(),
+                   [&](const cv::Vec4f& a, const cv::Vec4f& b) { return seg_len(a) > seg_len(b); });
+  std::vector<Cluster> lines;
+  for (const auto& s : segs) {
+    const double len = seg_len(s);
+    if (len < 0.03 * long_side) break;
+    const cv::Point2d a(s[0], s[1]), b(s[2], s[3]), d = (b - a) / len;
+    Cluster* home = nullptr;
+    for (auto& l : lines)
+      if (std::abs(l.d.cross(d)) < std::sin(2.0 * CV_PI / 180) && std::abs((a - l.p).cross(l.d)) < 3 &&
+          std::abs((b - l.p).cross(l.d)) < 3) {
+        home = &l;
+        break;
+      }
+    if (!home) {
+      lines.push_back({(a + b) * 0.5, d, {}, 0});
+      home = &lines.back();
+    }
+    const double ta = (a - home->p).dot(home->d), tb = (b - home->p).dot(home->d);
+    home->spans.push_back({std::min(ta, tb), std::max(ta, tb)});
+  }
+  for (auto& l : lines) {  // the length the line's segments cover
+    std::sort(l.spans.begin(), l.spans.end());
+    double end = -1e18;
+    for (const auto& [t0, t1] : l.spans) {
+      if (t1 > end) l.cover += t1 - std::max(t0, end);
+      end = std::max(end, t1);
+    }
+  }
+  std::stable_sort(lines.begin(), lines.end(), [](const Cluster& a, const Cluster& b) { return a.cover > b.cover; });
+  std::vector<const Cluster*> across, down;  // nearer horizontal, nearer vertical
+  for (const auto& l : lines) {
+    if (l.cover < 0.1 * long_side || across.size() + down.size() >= 40) break;
+    (std::abs(l.d.x) >= std::abs(l.d.y) ? across : down).push_back(&l);
+  }
+  cv::Mat1f dist;
+  cv::distanceTransform(~edges, dist, cv::DIST_L2, 3);
+  auto on_edge = [&](const cv::Point2d& a, const cv::Point2d& b, double t0, double t1) {
+    int n = 0;
+    constexpr int kSamples = 40;
+    for (int k = 1; k < kSamples; ++k) {
+      const cv::Point2d p = a + (b - a) * (t0 + (t1 - t0) * k / kSamples);
+      const int x = int(std::lround(p.x)), y = int(std::lround(p.y));
+      n += x >= 0 && y >= 0 && x < dist.cols && y < dist.rows && dist(y, x) < 2.5f;
+    }
+    return double(n) / (kSamples - 1);
+  };
+  auto meet = [](const Cluster& a, const Cluster& b) {
+    return a.p + a.d * ((b.p - a.p).cross(b.d) / a.d.cross(b.d));
+  };
+  struct Quad {
+    std::vector<cv::Point2d> c;  // TL TR BR BL
+    double area;
+  };
+  std::vector<Quad> quads;
+  for (size_t i = 0; i < across.size(); ++i)
+    for (size_t j = 0; j < across.size(); ++j)
+      for (size_t k = 0; k < down.size(); ++k)
+        for (size_t m = 0; m < down.size(); ++m) {
+          if (i == j || k == m) continue;
+          const cv::Point2d tl = meet(*across[i], *down[k]), tr = meet(*across[i], *down[m]),
+                            br = meet(*across[j], *down[m]), bl = meet(*across[j], *down[k]);
+          if (tl.y >= bl.y || tr.y >= br.y || tl.x >= tr.x || bl.x >= br.x) continue;
+          const std::vector<cv::Point2d> c{tl, tr, br, bl};
+          bool inside = true;
+          for (const auto& p : c) inside = inside && p.x > 4 && p.y > 4 && p.x < gray.cols - 5 && p.y < gray.rows - 5;
+          if (!inside) continue;
+          const std::vector<cv::Point2f> cf(c.begin(), c.end());
+          if (!cv::isContourConvex(cf)) continue;
+          const double area = cv::contourArea(cf);
+          if (area < min_area) continue;
+          bool sides = true;
+          for (int e = 0; e < 4 && sides; ++e) {
+            const cv::Point2d a = c[size_t(e)], b = c[size_t((e + 1) % 4)];
+            sides = on_edge(a, b, 0, 1) >= 0.5 && on_edge(a, b, 0, 0.125) >= 0.5 && on_edge(a, b, 0.875, 1) >= 0.5;
+          }
+          if (sides) quads.push_back({c, area});
+        }
+  std::stable_sort(quads.begin(), quads.end(), [](const Quad& a, const Quad& b) { return a.area > b.area; });
+  // The largest 200 looked at: on a scan, every room and panel bounds quads.
+  if (quads.size() > 200) quads.resize(200);
+  for (const auto& q : quads) {
+    // The paper: the median over a grid spanning the quad (bilinear in its corners).
+    std::vector<uchar> v;
+    for (int a = 1; a < 40; ++a)
+      for (int b = 1; b < 40; ++b) {
+        const double u = a / 40.0, w = b / 40.0;
+        const cv::Point2d p = (q.c[0] * (1 - u) + q.c[1] * u) * (1 - w) + (q.c[3] * (1 - u) + q.c[2] * u) * w;
+        v.push_back(gray(int(std::lround(p.y)), int(std::lround(p.x))));
+      }
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    const double paper = std::max(1, int(v[v.size() / 2]));
+    const cv::Point2d centre = (q.c[0] + q.c[1] + q.c[2] + q.c[3]) * 0.25;
+    int bands = 0;
+    double sum = 0, worst = 0;
+    for (int e = 0; e < 4; ++e) {
+      const cv::Point2d a = q.c[size_t(e)], b = q.c[size_t((e + 1) % 4)];
+      const cv::Point2d d = (b - a) / cv::norm(b - a);
+      cv::Point2d out(d.y, -d.x);
+      if (out.dot((a + b) * 0.5 - centre) < 0) out = -out;
+      std::vector<uchar> band;
+      for (int t = 1; t < 50; ++t)
+        for (int o = 0; o <= 6; ++o) {
+          const cv::Point2d p = a + (b - a) * (t / 50.0) + out * ((0.03 + 0.005 * o) * long_side);
+          const int x = int(std::lround(p.x)), y = int(std::lround(p.y));
+          if (x >= 0 && y >= 0 && x < gray.cols && y < gray.rows) band.push_back(gray(y, x));
+        }
+      if (band.size() < 50) continue;  // the side runs along the photo's edge
+      std::nth_element(band.begin(), band.begin() + long(band.size() / 2), band.end());
+      const double r = band[band.size() / 2] / paper;
+      ++bands;
+      sum += r;
+      worst = std::max(worst, r);
+    }
+    if (bands < 3 || worst >= 0.95 || sum / bands >= 0.85) continue;
+    quad->clear();
+    for (const auto& p : q.c) quad->emplace_back(int(std::lround(p.x)), int(std::lround(p.y)));
+    contour->clear();
+    for (int y = 0; y < edges.rows; ++y)
+      for (int x = 0; x < edges.cols; ++x) {
+        if (!edges(y, x)) continue;
+        bool near = false;
+        for (int e = 0; e < 4 && !near; ++e) {
+          const cv::Point2d a = q.c[size_t(e)], ab = q.c[size_t((e + 1) % 4)] - a, p(x, y);
+          const double t = (p - a).dot(ab) / ab.dot(ab);
+          near = t >= 0 && t <= 1 && std::abs((p - a).cross(ab)) / cv::norm(ab) < 2.0;
+        }
+        if (near) contour->emplace_back(x, y);
+      }
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 }  // namespace indoorkit::plans
@@ -257,9 +410,9 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
   cv::Mat1b gray;
   cv::cvtColor(small, gray, cv::COLOR_BGR2GRAY);
   cv::GaussianBlur(gray, gray, cv::Size(5, 5), 1.2);
-  cv::Mat1b edges;
-  cv::Canny(gray, edges, 20, 60);
-  cv::dilate(edges, edges, cv::Mat());
+  cv::Mat1b thin_edges, edges;
+  cv::Canny(gray, thin_edges, 20, 60);
+  cv::dilate(thin_edges, edges, cv::Mat());
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
   const double img_area = double(small.cols) * small.rows;
@@ -316,6 +469,19 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
     cv::fillConvexPoly(mask, q, 255);
     const double bright = cv::mean(gray, mask)[0];
     cands.push_back({c, q, a, bright});
+  }
+  if (cands.empty()) {
+    Cand c;
+    if (QuadFromLines(gray, thin_edges, opt.min_sheet_fraction * img_area, &c.quad, &c.contour)) {
+      c.area = cv::contourArea(c.quad);
+      cv::Mat1b mask = cv::Mat1b::zeros(small.size());
+      cv::fillConvexPoly(mask, c.quad, 255);
+      c.brightness = cv::mean(gray, mask)[0];
+      cands.push_back(std::move(c));
+      if (report)
+        report->Add(Code::kPlanSheetFromLines, Severity::kInfo, "sheet", "",
+                    "no closed outline round the sheet; its sides were found as four straight edges");
+    }
   }
   if (cands.empty()) {
     // No sheet edge: the photo is the sheet (a scan or a render).

@@ -153,6 +153,52 @@ TEST(PlanStages, TheSheetInAThinFrameIsNotPassedOverForThePlansOutline) {
   for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 8.0) << i;
 }
 
+TEST(PlanStages, ASheetWhoseOutlineANoteBreaksIsFoundByItsFourSides) {
+  // Seed 281: a board seen 30 degrees off axis, a note pinned over its lower edge and hanging
+  // below it, the paper inside a light rim, a title band near its top; a pillar and a ceiling
+  // band on the wall round it. The board's outline joins the note's (no quad), the rim's inner
+  // outline is cut across a corner by the title band: no closed edge gives the sheet. Its
+  // four straight sides do, and not the pillar's and the ceiling's lines that meet above it
+  // (two of that quad's corners are where no edges meet).
+  cv::Mat3b board(707, 1000, cv::Vec3b(225, 228, 228));
+  cv::rectangle(board, cv::Rect(12, 12, 976, 683), cv::Scalar(250, 250, 250), cv::FILLED);
+  cv::rectangle(board, cv::Rect(24, 24, 952, 60), cv::Scalar(60, 140, 20), cv::FILLED);  // the title
+  cv::rectangle(board, cv::Rect(300, 200, 300, 300), cv::Scalar(0, 0, 0), 12);
+  cv::Mat3b photo(900, 1200, cv::Vec3b(150, 170, 150));
+  cv::rectangle(photo, cv::Rect(90, 0, 40, 900), cv::Scalar(110, 100, 30), cv::FILLED);  // the pillar
+  cv::rectangle(photo, cv::Rect(0, 0, 1200, 12), cv::Scalar(190, 200, 190), cv::FILLED);  // ceiling
+  const std::vector<cv::Point2f> dst = {{300, 250}, {956, 130}, {1016, 655}, {227, 704}};
+  const std::vector<cv::Point2f> src = {{0, 0}, {1000, 0}, {1000, 707}, {0, 707}};
+  cv::warpPerspective(board, photo, cv::getPerspectiveTransform(src, dst), photo.size(), cv::INTER_LINEAR,
+                      cv::BORDER_TRANSPARENT);
+  cv::rectangle(photo, cv::Rect(640, 640, 130, 80), cv::Scalar(242, 242, 238), cv::FILLED);  // the note
+  for (int y = 655; y < 710; y += 12) cv::line(photo, cv::Point(650, y), cv::Point(760, y), cv::Scalar(90, 90, 90), 2);
+  cv::GaussianBlur(photo, photo, cv::Size(3, 3), 0.8);
+  Report r;
+  const plans::SheetResult res = plans::FindAndRectifySheet(photo, SheetOptions{}, &r);
+  ASSERT_TRUE(res.found);
+  EXPECT_EQ(r.Count(Code::kPlanSheetFromLines), 1u);
+  for (size_t i = 0; i < 4; ++i) EXPECT_LT(cv::norm(res.corners[i] - cv::Point2d(dst[i])), 6.0) << i;
+}
+
+TEST(PlanStages, ARoomInThickWallsOnAScanIsNoSheet) {
+  // A scan of a plan, no sheet edge in it: a room drawn in walls 14 px thick, doors in them,
+  // is a bright quad bounded by four long straight dark edges ending in corners. But paper
+  // lies beyond its walls, where a sheet has its background: the whole image is the sheet.
+  cv::Mat3b scan(900, 1200, cv::Vec3b(252, 252, 252));
+  cv::rectangle(scan, cv::Rect(30, 150, 720, 700), cv::Scalar(0, 0, 0), 14);
+  cv::rectangle(scan, cv::Rect(743, 20, 430, 830), cv::Scalar(0, 0, 0), 14);
+  for (const cv::Rect door : {cv::Rect(300, 140, 60, 20), cv::Rect(20, 500, 20, 60), cv::Rect(500, 840, 60, 20),
+                              cv::Rect(1163, 400, 20, 60)})
+    cv::rectangle(scan, door, cv::Scalar(252, 252, 252), cv::FILLED);
+  cv::line(scan, cv::Point(400, 300), cv::Point(400, 700), cv::Scalar(40, 150, 40), 8);  // a route
+  Report r;
+  const plans::SheetResult res = plans::FindAndRectifySheet(scan, SheetOptions{}, &r);
+  EXPECT_FALSE(res.found);
+  EXPECT_EQ(r.Count(Code::kPlanSheetFromLines), 0u);
+  EXPECT_EQ(r.Count(Code::kPlanNoSheetQuad), 1u);
+}
+
 TEST(PlanStages, SheetInAFrameIsCutOutOfItWithItsOwnAspect) {
   // An A-series sheet (1.414) in a black frame 50 px wide all round: the frame's outline is
   // the bright quad's (1.373); the sheet's aspect is the sheet's, with a dark title band
@@ -1996,6 +2042,13 @@ TEST(PlanPipeline, ThePlanIsFoundOnASheetHungBetweenAPillarAndTwoBands) {
   // Seed 72: the wall stretch round the sheet was taken for the board (0 of 22 spaces, the
   // footprint matched on a building 120 m away).
   ExpectThePlanFound(72, 0.9, 0.3);
+}
+
+TEST(PlanPipeline, AWhiteBoardOnAPaleWallSeenObliquelyIsFoundByItsSides) {
+  // Seed 290 (fr): a white board 33 degrees off axis on a pale wall, notes pinned round it;
+  // no closed edge follows its outline, and the whole photo was taken as the sheet (0 of 66
+  // spaces matched, no footprint fitted).
+  ExpectThePlanFound(290, 0.9, 0.3);
 }
 
 // A generated world's plan scored, its printed room numbers more than `printed`, and more than

@@ -95,6 +95,7 @@ enum class Code : int {
   kPlanElevators = 1424,
   kPlanCorridorsJoined = 1425,
   kPlanExitsMoved = 1426,
+  kPlanSheetFromLines = 1427,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
