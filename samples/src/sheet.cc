@@ -343,9 +343,16 @@ void Painter::DrawPlan() {
       cv::polylines(img(), rings, true, st_.wall, 2, cv::LINE_AA, 4);
     }
     if (sp.kind == SpaceKind::kElevator || sp.kind == SpaceKind::kShaft) {
-      const Box2 b = Bounds(sp.polygon);
-      cv::line(img(), Si(b.min), Si(b.max), st_.wall, 2, cv::LINE_AA, 4);
-      cv::line(img(), Si(Vec2(b.min.x(), b.max.y())), Si(Vec2(b.max.x(), b.min.y())), st_.wall, 2, cv::LINE_AA, 4);
+      // The cross runs corner to corner of the shaft itself: the shaft's smallest enclosing
+      // rectangle, not its box in the local frame (in a building turned in that frame the
+      // box's diagonals missed the shaft's corners and ran out through its walls).
+      std::vector<cv::Point2f> ring;
+      for (const auto& v : sp.polygon.outer) ring.emplace_back(float(v.x()), float(v.y()));
+      cv::Point2f c[4];
+      cv::minAreaRect(ring).points(c);
+      auto corner = [&](int k) { return Si(Vec2(c[k].x, c[k].y)); };
+      cv::line(img(), corner(0), corner(2), st_.wall, 2, cv::LINE_AA, 4);
+      cv::line(img(), corner(1), corner(3), st_.wall, 2, cv::LINE_AA, 4);
     }
   }
   if (st_.fill_walls_hatched) {

@@ -7,7 +7,9 @@
 #include <set>
 
 #include "../test_util.h"
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "indoorkit/navmodel/error.h"
 #include "indoorkit/navmodel/io.h"
@@ -180,6 +182,37 @@ TEST(Generator, StaircasesAreTheSizeOfAStaircase) {
       }
   }
   EXPECT_GE(stairs, 8);
+}
+
+TEST(Generator, ALiftsCrossRunsCornerToCornerOfItsShaft) {
+  // Seed 5's building is turned in the local frame: the cross drawn over its lift had run
+  // across the shaft's box in that frame, not its corners, out through its walls.
+  const auto w = Make(5);
+  const nlohmann::json meta = nlohmann::json::parse(w.metadata_json);
+  const auto& t = meta["sheet"]["sheet_from_local"];
+  auto to_sheet = [&](const Vec2& p) {
+    return cv::Point2d(t[0][0].get<double>() * p.x() + t[0][1].get<double>() * p.y() + t[0][2].get<double>(),
+                       t[1][0].get<double>() * p.x() + t[1][1].get<double>() * p.y() + t[1][2].get<double>());
+  };
+  cv::Mat1b sheet = cv::imdecode(w.sheet_png, cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(sheet.empty());
+  cv::erode(sheet, sheet, cv::Mat());  // within a pixel of the line
+  int lifts = 0;
+  for (const auto& st : w.building.storeys) {
+    if (st.index != w.plan_storey) continue;
+    for (const auto& sp : st.spaces) {
+      if (sp.kind != SpaceKind::kElevator && sp.kind != SpaceKind::kShaft) continue;
+      ASSERT_EQ(sp.polygon.outer.size(), 4u) << sp.id;
+      ++lifts;
+      for (int d = 0; d < 2; ++d)
+        for (const double f : {0.3, 0.4, 0.6, 0.7}) {
+          const Vec2 p = sp.polygon.outer[size_t(d)] + (sp.polygon.outer[size_t(d + 2)] - sp.polygon.outer[size_t(d)]) * f;
+          const cv::Point2d q = to_sheet(p);
+          EXPECT_LT(sheet(int(std::lround(q.y)), int(std::lround(q.x))), 128) << sp.id << " diagonal " << d << " at " << f;
+        }
+    }
+  }
+  EXPECT_GT(lifts, 0);
 }
 
 }  // namespace
