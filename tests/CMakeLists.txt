@@ -23,7 +23,7 @@ indoorkit_add_test(NAME routing_tests LABELS unit
 
 indoorkit_add_test(NAME samples_tests LABELS unit
   SOURCES samples/generator_test.cc
-  DEPS indoorkit::samples opencv_imgcodecs opencv_core)
+  DEPS indoorkit::samples opencv_imgcodecs opencv_imgproc opencv_core)
 target_include_directories(samples_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 indoorkit_add_test(NAME cli_tests LABELS unit
