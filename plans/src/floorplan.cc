@@ -1324,6 +1324,28 @@ cv::Mat1b WallsRunningOn(const cv::Mat1b& walls, const cv::Rect& box, int ext) {
   return keep;
 }
 
+// The largest axis-parallel rectangle of set pixels in `mask` (the histogram of the runs up
+// each column, with a stack per row).
+cv::Rect LargestRectangle(const cv::Mat1b& mask) {
+  std::vector<int> up(size_t(mask.cols) + 1, 0);
+  std::vector<int> stack;
+  cv::Rect best;
+  for (int y = 0; y < mask.rows; ++y) {
+    for (int x = 0; x < mask.cols; ++x) up[size_t(x)] = mask(y, x) ? up[size_t(x)] + 1 : 0;
+    stack.clear();
+    for (int x = 0; x <= mask.cols; ++x) {  // (up[cols] stays 0: the stack empties at the end)
+      while (!stack.empty() && up[size_t(stack.back())] >= up[size_t(x)]) {
+        const int h = up[size_t(stack.back())];
+        stack.pop_back();
+        const int x0 = stack.empty() ? 0 : stack.back() + 1;
+        if (h * (x - x0) > best.area()) best = cv::Rect(x0, y - h + 1, x - x0, h);
+      }
+      stack.push_back(x);
+    }
+  }
+  return best;
+}
+
 // The ink of `mask` in straight runs of at least `len` px along a row (RowRuns) or a row or a
 // column (LongRuns).
 cv::Mat1b RowRuns(const cv::Mat1b& mask, int len) {
@@ -1358,9 +1380,10 @@ struct Treads {
 // period and phase put them, along the whole look: a tread is dark against the paper half a
 // period either side along most of the width (the glyphs of a label set evenly make a
 // period, but no lines across the box). The count is the longest run of such lines, joined
-// across lines missed under a sign, a label or an arrow's head.
+// across lines missed under a sign, a label or an arrow's head. With `near_lines`, a line is
+// also taken a pixel beside where the profile's peak puts it.
 Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int core0, int core1, double min_px,
-                   double max_px) {
+                   double max_px, bool near_lines) {
   Treads out;
   const int n = axis == 0 ? dark.cols : dark.rows, across = axis == 0 ? dark.rows : dark.cols;
   core0 = std::max(0, core0), core1 = std::min(n, core1);
@@ -1492,7 +1515,12 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
     // (Two positions on one thick line's edges are one line.)
     const bool again = !pos.empty() && k - pos.back() < 0.6 * period && seen_line.back() == 1;
     pos.push_back(k);
-    seen_line.push_back(again ? 0 : is_line(k) ? 1 : hidden_at(k) ? 2 : 0);
+    // With `near_lines` (a block's rectangle looked at again, below), a line is looked for a
+    // pixel beside the profile's peak too: a line two pixels thick, the next one's blur on
+    // one side, put the peak beside its darkest row (seed 5: two of eleven treads missed so,
+    // the flight counted as runs of five and three lines).
+    const bool line = is_line(k) || (near_lines && ((k > 0 && is_line(k - 1)) || (k + 1 < n && is_line(k + 1))));
+    seen_line.push_back(again ? 0 : line ? 1 : hidden_at(k) ? 2 : 0);
   }
   // Treads are drawn alike: a line far darker against its neighbourhood (half a period
   // either side) than the median line is a wall (the landing's, the room's) at the period by
@@ -2284,6 +2312,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // abut a wall thick enough to stay in the blocks, one block with the wall network: its
     // walls running on for 5 m taken out, they are blocks of their own.
     std::vector<cv::Rect> boxes;
+    std::vector<char> cored;  // the rectangle of a block that showed no flight
     std::function<void(const cv::Mat1b&, cv::Point, bool)> add_blocks = [&](const cv::Mat1b& m, cv::Point at, bool split) {
       cv::Mat1i bl, bs;
       cv::Mat bc;
@@ -2293,6 +2322,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         if (std::min(b.width, b.height) < 0.8 * s) continue;
         if (std::max(b.width, b.height) <= 12 * s) {
           boxes.push_back(b + at);
+          cored.push_back(0);
         } else if (split) {
           cv::Mat1b part = (bl(b) == i) & ~LongRuns(walls(b + at), int(std::lround(5.0 * s)));
           cv::morphologyEx(part, part, cv::MORPH_OPEN, kernel);
@@ -2302,7 +2332,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     };
     add_blocks(blocks, roi.tl(), true);
     const int ext = std::max(3, int(std::lround(0.6 * s)));
-    for (const cv::Rect& box : boxes) {
+    for (size_t bi = 0; bi < boxes.size(); ++bi) {
+      const cv::Rect box = boxes[bi];
       // Looked at along the run two metres beyond the block either way, and a metre further
       // (up to 4 m) while the treads run on to the end: the ink of a flight crossed by a
       // sign or a label is not all in its block (nor in one block).
@@ -2317,14 +2348,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         dark.setTo(0, hidden);
         const int core0 = axis == 0 ? box.x - r.x : box.y - r.y;
         const int core1 = core0 + (axis == 0 ? box.width : box.height);
-        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s);
+        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s, cored[bi]);
         // Narrowed to the flights' width where the block holds more (walls drawn double,
         // a shaft beside): once.
         const int across = axis == 0 ? r.height : r.width;
         if (t.spacing_px > 0 && t.across1 - t.across0 < 0.85 * across && t.across1 - t.across0 >= 0.8 * s) {
           const cv::Rect sub = axis == 0 ? cv::Rect(0, t.across0, r.width, t.across1 - t.across0)
                                          : cv::Rect(t.across0, 0, t.across1 - t.across0, r.height);
-          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s);
+          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s, cored[bi]);
           r = cv::Rect(r.tl() + sub.tl(), sub.size());
         }
         *rect = r;
@@ -2350,7 +2381,24 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         }
         if (t.lines > best.lines) best = t, run_x = axis == 0, look = r;
       }
-      if (best.lines < 6) continue;
+      if (best.lines < 6) {
+        // Flights are a rectangle of treads; what the closing joined to them through a wall's
+        // corner is not (a lift's cross, closed into a block where it meets the corner its
+        // shaft shares with the stair core, seed 5: one block of both, no period in it).
+        // Where a block shows no flight, its largest rectangle, if clearly smaller than its
+        // box and most of the block, is looked at on its own (its comb's lines looked for a
+        // pixel beside the profile's peaks too).
+        if (!cored[bi]) {
+          const cv::Mat1b block = blocks(box - roi.tl());
+          const cv::Rect core = LargestRectangle(block) + box.tl();
+          if (std::min(core.width, core.height) >= 0.8 * s && core.area() < 0.8 * box.area() &&
+              core.area() >= 0.5 * cv::countNonZero(block)) {
+            boxes.push_back(core);
+            cored.push_back(1);
+          }
+        }
+        continue;
+      }
       // Two flights side by side (a dog-leg stair) when the block is wider than one flight.
       const double across_m = (run_x ? look.height : look.width) / s;
       // The flights: the run of treads, half a period beyond its end lines, across the

@@ -210,11 +210,15 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // Stair treads are a physical scale (0.26-0.31 m, DIN 18065 and kin): where they disagree
   // with the matched scale, the match is redone with the tread scale as a tight prior (a
   // smaller building of the same outline is the usual culprit).
-  if (!candidates.empty() && !fp.stairs.empty()) {
-    std::vector<double> t;
-    for (const auto& st : fp.stairs) t.push_back(st.tread_px);
-    std::sort(t.begin(), t.end());
-    const double s_treads = t[t.size() / 2] / 0.285;
+  // Only staircases whose count makes a storey (as for the storey height below) vote: a comb of
+  // a few lines beside the true flights is no staircase (seed 152: six steps, its treads
+  // half as far apart again, and the plan matched on a neighbour).
+  std::vector<double> treads;
+  for (const auto& st : fp.stairs)
+    if (const double h = st.steps * opt.riser_m; h >= 2.2 && h <= 6.0) treads.push_back(st.tread_px);
+  if (!candidates.empty() && !treads.empty()) {
+    std::sort(treads.begin(), treads.end());
+    const double s_treads = treads[treads.size() / 2] / 0.285;
     const double s_used = px_per_m > 0 ? px_per_m : fp.px_per_m_estimate;
     if (px_per_m_bar <= 0 && s_treads > 0 && std::abs(std::log(s_used / s_treads)) > 0.2) {
       GeorefOptions go = opt.georef;

@@ -2051,6 +2051,28 @@ TEST(PlanPipeline, AWhiteBoardOnAPaleWallSeenObliquelyIsFoundByItsSides) {
   ExpectThePlanFound(290, 0.9, 0.3);
 }
 
+TEST(PlanPipeline, TheStepsOfAStairCoreWithALiftAreCounted) {
+  // Seed 5 (din, the demo sample): a lift beside the stairs, its cross meeting the corner its
+  // shaft shares with the stair room. Closed, the cross joined the shaft to the flights' block,
+  // which then held no comb (the storey height assumed, 0.35 m off); looked at on its own, the
+  // flights' rectangle lost two of its eleven lines to the profile's peak a pixel beside them.
+  Report report;
+  const GeneratedRun g = RunOnSeed(5, &report);
+  double truth = 0;
+  for (const auto& st : g.world.building.storeys)
+    if (st.index == g.world.plan_storey) truth = st.height_m;
+  ASSERT_EQ(g.result.building.storeys.size(), 1u);
+  EXPECT_NEAR(g.result.building.storeys[0].height_m, truth, 0.15);
+  EXPECT_GE(report.Count(Code::kPlanStairsCounted), 1u);
+}
+
+TEST(PlanPipeline, AFlightTooShortForAStoreyDoesNotRescaleThePlan) {
+  // Seed 152 (cad): a block's rectangle beside the true staircase showed a comb of seven
+  // lines, six steps (no storey), its treads farther apart; as a vote for the tread scale it
+  // had the footprint matched again on a neighbour (0 of 78 spaces).
+  ExpectThePlanFound(152, 0.9, 0.3);
+}
+
 // A generated world's plan scored, its printed room numbers more than `printed`, and more than
 // `accuracy` of them read right.
 EvalResult ExpectRoomNumbersRead(uint64_t seed, int printed, double accuracy) {
