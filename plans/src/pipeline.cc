@@ -210,12 +210,17 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // Stair treads are a physical scale (0.26-0.31 m, DIN 18065 and kin): where they disagree
   // with the matched scale, the match is redone with the tread scale as a tight prior (a
   // smaller building of the same outline is the usual culprit).
-  // Only staircases whose count makes a storey (as for the storey height below) vote: a comb of
-  // a few lines beside the true flights is no staircase (seed 152: six steps, its treads
-  // half as far apart again, and the plan matched on a neighbour).
+  // Only staircases whose count makes a storey (under 2.2 m or over 6 m it makes none: a flight
+  // cut short by a sign, a landing's lines counted on) vote, as they give the storey height
+  // below: a comb of a few lines beside the true flights is no staircase (seed 152: six
+  // steps, its treads farther apart, and the plan matched again on a neighbour).
+  auto makes_storey = [&](int steps) {
+    const double h = steps * opt.riser_m;
+    return h >= 2.2 && h <= 6.0;
+  };
   std::vector<double> treads;
   for (const auto& st : fp.stairs)
-    if (const double h = st.steps * opt.riser_m; h >= 2.2 && h <= 6.0) treads.push_back(st.tread_px);
+    if (makes_storey(st.steps)) treads.push_back(st.tread_px);
   if (!candidates.empty() && !treads.empty()) {
     std::sort(treads.begin(), treads.end());
     const double s_treads = treads[treads.size() / 2] / 0.285;
@@ -299,12 +304,11 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   Storey s;
   s.index = opt.storey;
   // Storey height from the counted steps (the median staircase), else the default. A count
-  // that makes no storey (under 2.2 m, over 6 m: a flight cut short by a sign, a landing's
-  // lines counted on) is reported and left out.
+  // that makes no storey is reported and left out.
   std::vector<int> steps;
   for (const auto& st : fp.stairs) {
     const double h = st.steps * opt.riser_m;
-    const bool storey = h >= 2.2 && h <= 6.0;
+    const bool storey = makes_storey(st.steps);
     if (storey) steps.push_back(st.steps);
     rep->Add(Code::kPlanStairsCounted, Severity::kInfo, "stairs", "",
              std::to_string(st.steps) + " steps counted at (" + std::to_string(st.Centre().x) + ", " +
