@@ -112,6 +112,20 @@ cv::Point2d Intersect(const Line& a, const Line& b) {
   return {(a.d * b.n.y - a.n.y * b.d) / det, (a.n.x * b.d - a.d * b.n.x) / det};
 }
 
+// The share of `samples` - 1 points evenly along the stretch [t0, t1] of segment a-b (points
+// in the frame `dist` is offset from by `origin`) that lie within `within` px of an edge of
+// `dist` (a distance transform to the edges): how far a quad's side runs along them.
+double ShareAlongEdges(const cv::Mat1f& dist, cv::Point origin, const cv::Point2d& a, const cv::Point2d& b, double t0,
+                       double t1, int samples, float within) {
+  int n = 0;
+  for (int k = 1; k < samples; ++k) {
+    const cv::Point2d p = a + (b - a) * (t0 + (t1 - t0) * k / samples);
+    const int x = int(std::lround(p.x)) - origin.x, y = int(std::lround(p.y)) - origin.y;
+    n += x >= 0 && y >= 0 && x < dist.cols && y < dist.rows && dist(y, x) < within;
+  }
+  return double(n) / (samples - 1);
+}
+
 // Orders four points TL, TR, BR, BL.
 std::vector<cv::Point2d> OrderCorners(std::vector<cv::Point2d> p) {
   cv::Point2d c(0, 0);
@@ -290,14 +304,7 @@ bool QuadFromLines(const cv::Mat1b& gray, const cv::Mat1b& edges, double min_are
   cv::Mat1f dist;
   cv::distanceTransform(~edges, dist, cv::DIST_L2, 3);
   auto on_edge = [&](const cv::Point2d& a, const cv::Point2d& b, double t0, double t1) {
-    int n = 0;
-    constexpr int kSamples = 40;
-    for (int k = 1; k < kSamples; ++k) {
-      const cv::Point2d p = a + (b - a) * (t0 + (t1 - t0) * k / kSamples);
-      const int x = int(std::lround(p.x)), y = int(std::lround(p.y));
-      n += x >= 0 && y >= 0 && x < dist.cols && y < dist.rows && dist(y, x) < 2.5f;
-    }
-    return double(n) / (kSamples - 1);
+    return ShareAlongEdges(dist, {0, 0}, a, b, t0, t1, 40, 2.5f);
   };
   auto meet = [](const Cluster& a, const Cluster& b) {
     return a.p + a.d * ((b.p - a.p).cross(b.d) / a.d.cross(b.d));
@@ -452,17 +459,8 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
       cv::Mat1f dist;
       cv::distanceTransform(line, dist, cv::DIST_L2, 3);
       bool followed = true;
-      for (int k = 0; k < 4 && followed; ++k) {
-        const cv::Point2d a = q[size_t(k)], b = q[size_t((k + 1) % 4)];
-        int near = 0;
-        constexpr int kSamples = 20;
-        for (int t = 1; t < kSamples; ++t) {
-          const cv::Point2d p = a + (b - a) * (double(t) / kSamples);
-          const int x = int(std::lround(p.x)) - bb.x, y = int(std::lround(p.y)) - bb.y;
-          near += x >= 0 && y >= 0 && x < dist.cols && y < dist.rows && dist(y, x) < 4.0f;
-        }
-        followed = near >= 0.5 * (kSamples - 1);
-      }
+      for (int k = 0; k < 4 && followed; ++k)
+        followed = ShareAlongEdges(dist, bb.tl(), q[size_t(k)], q[size_t((k + 1) % 4)], 0, 1, 20, 4.0f) >= 0.5;
       if (!followed) continue;
     }
     cv::Mat1b mask = cv::Mat1b::zeros(small.size());
