@@ -2311,8 +2311,11 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     // Blocks 0.8-12 m across (offset by `at`); with `split`, one larger is the flights that
     // abut a wall thick enough to stay in the blocks, one block with the wall network: its
     // walls running on for 5 m taken out, they are blocks of their own.
-    std::vector<cv::Rect> boxes;
-    std::vector<char> cored;  // the rectangle of a block that showed no flight
+    struct Block {
+      cv::Rect box;
+      bool cored;  // the rectangle of a block that showed no flight
+    };
+    std::vector<Block> boxes;
     std::function<void(const cv::Mat1b&, cv::Point, bool)> add_blocks = [&](const cv::Mat1b& m, cv::Point at, bool split) {
       cv::Mat1i bl, bs;
       cv::Mat bc;
@@ -2321,8 +2324,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         const cv::Rect b(bs(i, cv::CC_STAT_LEFT), bs(i, cv::CC_STAT_TOP), bs(i, cv::CC_STAT_WIDTH), bs(i, cv::CC_STAT_HEIGHT));
         if (std::min(b.width, b.height) < 0.8 * s) continue;
         if (std::max(b.width, b.height) <= 12 * s) {
-          boxes.push_back(b + at);
-          cored.push_back(0);
+          boxes.push_back({b + at, false});
         } else if (split) {
           cv::Mat1b part = (bl(b) == i) & ~LongRuns(walls(b + at), int(std::lround(5.0 * s)));
           cv::morphologyEx(part, part, cv::MORPH_OPEN, kernel);
@@ -2333,7 +2335,10 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     add_blocks(blocks, roi.tl(), true);
     const int ext = std::max(3, int(std::lround(0.6 * s)));
     for (size_t bi = 0; bi < boxes.size(); ++bi) {
-      const cv::Rect box = boxes[bi];
+      // (Copies: a block's rectangle may be pushed below. Not a structured binding: the
+      // lambdas below capture them.)
+      const cv::Rect box = boxes[bi].box;
+      const bool cored = boxes[bi].cored;
       // Looked at along the run two metres beyond the block either way, and a metre further
       // (up to 4 m) while the treads run on to the end: the ink of a flight crossed by a
       // sign or a label is not all in its block (nor in one block).
@@ -2348,14 +2353,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         dark.setTo(0, hidden);
         const int core0 = axis == 0 ? box.x - r.x : box.y - r.y;
         const int core1 = core0 + (axis == 0 ? box.width : box.height);
-        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s, cored[bi]);
+        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s, cored);
         // Narrowed to the flights' width where the block holds more (walls drawn double,
         // a shaft beside): once.
         const int across = axis == 0 ? r.height : r.width;
         if (t.spacing_px > 0 && t.across1 - t.across0 < 0.85 * across && t.across1 - t.across0 >= 0.8 * s) {
           const cv::Rect sub = axis == 0 ? cv::Rect(0, t.across0, r.width, t.across1 - t.across0)
                                          : cv::Rect(t.across0, 0, t.across1 - t.across0, r.height);
-          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s, cored[bi]);
+          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s, cored);
           r = cv::Rect(r.tl() + sub.tl(), sub.size());
         }
         *rect = r;
@@ -2388,13 +2393,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         // Where a block shows no flight, its largest rectangle, if clearly smaller than its
         // box and most of the block, is looked at on its own (its comb's lines looked for a
         // pixel beside the profile's peaks too).
-        if (!cored[bi]) {
+        if (!cored) {
           const cv::Mat1b block = blocks(box - roi.tl());
           const cv::Rect core = LargestRectangle(block) + box.tl();
           if (std::min(core.width, core.height) >= 0.8 * s && core.area() < 0.8 * box.area() &&
               core.area() >= 0.5 * cv::countNonZero(block)) {
-            boxes.push_back(core);
-            cored.push_back(1);
+            boxes.push_back({core, true});
           }
         }
         continue;
