@@ -92,6 +92,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanElevators, "PLAN_ELEVATORS", "boxes crossed corner to corner (an X, as plans draw lifts and shafts) were each taken as one space, an elevator (a shaft under 2.5 m2), not the four triangles the cross parts"},
     {Code::kPlanExitsMoved, "PLAN_EXITS_MOVED", "an exit found in the part of its gap that an exit sign hung over the outer wall leaves showing was moved beneath the sign"},
     {Code::kPlanSheetFromLines, "PLAN_SHEET_FROM_LINES", "no closed outline round the sheet was found; its four sides were found as long straight edges, each ending in a corner, with darker background beyond"},
+    {Code::kPlanRegionFillsPicture, "PLAN_REGION_FILLS_PICTURE", "no drawing stands clear of the picture's edge and inside it (the plan reaches the edge, or spans the picture as a border would): the picture is taken as the plan itself, cropped close to its walls or a scan, the paper taken to run on beyond its edge"},
     {Code::kPlanCorridorsJoined, "PLAN_CORRIDORS_JOINED", "a bridge wider than a door with a corridor on either side was opened again: a corridor's mouth the bridging had taken for a gap in the other's wall"},
     {Code::kPlanSheetFrame, "PLAN_SHEET_FRAME", "the quadrilateral found was a frame round the sheet; the sheet inside it was cut out"},
     {Code::kPlanPanelsCut, "PLAN_PANELS_CUT", "thin-line panels (legend, instructions) closed into the plan region outside the building's shell were cut off it"},

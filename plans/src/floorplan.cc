@@ -232,6 +232,17 @@ std::vector<cv::Point> LargestContour(const cv::Mat1b& mask, cv::Point offset = 
     if (cv::contourArea(cs[i]) > cv::contourArea(cs[best])) best = i;
   return cs.empty() ? std::vector<cv::Point>{} : cs[best];
 }
+
+// A closing by a k x k square that takes the paper to run on beyond the image's edge.
+// (OpenCV's default border lets the erosion keep what the dilation spread to the edge: a
+// drawing cropped close to its walls had the strips between them and the edge closed in.)
+cv::Mat1b ClosedWithPaperBeyond(const cv::Mat1b& mask, int k) {
+  const int pad = k / 2 + 1;
+  cv::Mat1b padded, closed;
+  cv::copyMakeBorder(mask, padded, pad, pad, pad, pad, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::morphologyEx(padded, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+  return closed(cv::Rect(pad, pad, mask.cols, mask.rows)).clone();
+}
 }  // namespace
 
 namespace {
@@ -390,10 +401,31 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
       main_score = score;
     }
   }
+  auto too_small = [&](int i) {
+    const cv::Rect bb = box_of(i);
+    return bb.width < 0.08 * e.dark.cols && bb.height < 0.08 * e.dark.rows;
+  };
+  if ((main == 0 || ink[size_t(main)] < 0.001 * e.dark.total() || too_small(main)) && !order.empty()) {
+    // Nothing clear of the sheet's edges and inside them: the picture may be the plan itself,
+    // cropped close to its walls (the real simple_capture_project, the upstream crop of
+    // simple_capture, had "no plan drawing found"), or a scan whose plan spans it as a
+    // drawing border would (a closed outer wall a few percent in). The structure of most
+    // ink is taken where it is a line drawing, not a photographed surface or a bare frame:
+    // a hundredth of the picture's pixels ink at least, under 0.4 of its box, and some of
+    // its ink (3 %) inside its box's inner part (its walls, not only its rim: a frame's
+    // ink is all at its box's edge).
+    const int i = order.front();
+    const cv::Rect bb = box_of(i);
+    const cv::Rect inner(bb.x + bb.width / 10, bb.y + bb.height / 10, bb.width * 8 / 10, bb.height * 8 / 10);
+    const int inner_ink = cv::countNonZero(e.dark(inner) & (labels(inner) == i));
+    if (ink[size_t(i)] >= 0.01 * e.dark.total() && ink[size_t(i)] < 0.4 * bb.area() && inner_ink >= 0.03 * ink[size_t(i)]) {
+      main = i;
+      pr.fills_picture = true;
+    }
+  }
   if (main == 0 || ink[size_t(main)] < 0.001 * e.dark.total()) throw InputError("no plan drawing found on the sheet");
   pr.box = box_of(main);
-  if (pr.box.width < 0.08 * e.dark.cols && pr.box.height < 0.08 * e.dark.rows)
-    throw InputError("no plan drawing found on the sheet (the largest drawing is too small)");
+  if (too_small(main)) throw InputError("no plan drawing found on the sheet (the largest drawing is too small)");
   pr.region = labels == main;
   // The plan region dilated by three closings over `window` (the structures that come so
   // near it are looked at to join it), and whether structure i's ink comes within it there.
@@ -470,8 +502,7 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   // its outer contour.
   {
     const int k = std::clamp(int(2.5 * pr.px_per_m_estimate), int(0.02 * long_side), int(0.06 * long_side)) | 1;
-    cv::Mat1b closed;
-    cv::morphologyEx(pr.region, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+    cv::Mat1b closed = ClosedWithPaperBeyond(pr.region, k);
     std::vector<std::vector<cv::Point>> cs;
     std::vector<cv::Vec4i> hier;
     cv::findContours(closed, cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
@@ -2053,8 +2084,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // A 3 m closing bridges exits and rows of windows; courtyards are far wider and stay open
   // in the space stage below.
   const int kc = std::max(3, int(std::lround(3.0 * s))) | 1;
-  cv::Mat1b closed;
-  cv::morphologyEx(walls, closed, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(kc, kc)));
+  const cv::Mat1b closed = ClosedWithPaperBeyond(walls, kc);
   {
     fp.outline = LargestContour(closed);
     if (fp.outline.empty()) throw InputError("no building outline found on the sheet");

@@ -148,6 +148,9 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   const double px_per_m_bar = bar.px_per_m;
   if (bar.px_per_m > 0 && bar.in_region) region = plans::FindPlanRegionWithout(en, bar, opt.extract);
   lap("scalebar");
+  if (region.fills_picture)
+    rep->Add(Code::kPlanRegionFillsPicture, Severity::kInfo, "region", "",
+             "no drawing stands clear of the picture's edge: the picture is taken as the plan itself");
   if (region.trimmed_px > 0)
     rep->Add(Code::kPlanPanelsCut, Severity::kInfo, "region", "",
              std::to_string(region.trimmed_px) + " px of thin-line drawing beside the building's shell (legend, instruction panels) cut off the plan region");

@@ -491,6 +491,39 @@ TEST(PlanStages, TwoRowsOfRoomsAlongAWideCorridorOpenAtItsEndsAreOnePlan) {
   EXPECT_GT(region.box.y, 380) << "the title is no part of the plan: " << region.box;
 }
 
+TEST(PlanStages, APlanCroppedToItsWallsIsThePlanAndWhatLiesBeyondThemIsOutside) {
+  // A picture cropped close round the drawing (the real simple_capture_project): an L whose
+  // walls run a few pixels from the picture's edge, a notch of paper at the upper left and a
+  // strip below, an exit in the lower wall. It was "no plan drawing found" (every structure
+  // touched the edge); then, with the edge taken for ink by the closing, the notch and the
+  // strip (through the exit) were rooms.
+  cv::Mat3b img(600, 900, cv::Vec3b(245, 245, 245));
+  const cv::Scalar k(0, 0, 0), paper(245, 245, 245);
+  const std::vector<cv::Point> shell = {{300, 6}, {892, 6}, {892, 570}, {6, 570}, {6, 40}, {300, 40}};
+  cv::polylines(img, shell, true, k, 12);
+  cv::line(img, cv::Point(560, 6), cv::Point(560, 570), k, 8);  // two rooms
+  cv::line(img, cv::Point(560, 300), cv::Point(560, 328), paper, 10);  // the door between them
+  cv::line(img, cv::Point(250, 570), cv::Point(280, 570), paper, 14);  // an exit, the route out
+  cv::line(img, cv::Point(265, 420), cv::Point(265, 599), cv::Scalar(60, 160, 30), 4);
+  cv::putText(img, "A1", cv::Point(250, 320), cv::FONT_HERSHEY_SIMPLEX, 1.5, k, 4, cv::LINE_AA);
+  cv::putText(img, "A2", cv::Point(680, 320), cv::FONT_HERSHEY_SIMPLEX, 1.5, k, 4, cv::LINE_AA);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  EXPECT_TRUE(region.fills_picture);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 30.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 2u);
+  for (const cv::Point outside : {cv::Point(100, 15), cv::Point(450, 590)}) {
+    EXPECT_EQ(fp.inside(outside), 0) << "beyond the walls: " << outside;
+    for (const auto& sp : fp.spaces) EXPECT_LT(cv::pointPolygonTest(sp.rings[0], outside, false), 0) << outside;
+  }
+  int exits = 0;
+  for (const auto& d : fp.doors) exits += d.exit;
+  EXPECT_EQ(exits, 1);
+}
+
 TEST(PlanStages, NorthArrowGivesTheSheetsNorth) {
   for (double deg : {0.0, 37.0, 90.0, 165.0, 200.0, 271.0}) {
     cv::Mat3b img = SheetWithPlan();

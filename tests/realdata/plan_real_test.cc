@@ -62,6 +62,28 @@ TEST(PlanRealData, BothRealPlansGiveAPlausibleModel) {
   }
 }
 
+TEST(PlanRealData, TheUpstreamCropOfThePlanIsAPlanToo) {
+  // simple_capture_project.jpg is the plan alone, cropped to its walls: it was "no plan
+  // drawing found". Looked at (eighth-and-twentieth session): four spaces, the paper beyond
+  // the walls (the notch at the upper left, the strip below the exit) outside.
+  const std::string path = test::SharedPath("data/plans/ermakovss/simple_capture_project.jpg");
+  Report report;
+  const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
+  EXPECT_GT(report.Count(Code::kPlanRegionFillsPicture), 0u);
+  ASSERT_EQ(r.building.storeys.size(), 1u);
+  EXPECT_GE(r.building.storeys[0].spaces.size(), 3u);
+  EXPECT_LE(r.building.storeys[0].spaces.size(), 6u);
+  const cv::Mat3b photo = plans::DecodePhoto(Bytes(path), path);
+  Report stage_report;
+  const plans::SheetResult sheet = plans::FindAndRectifySheet(photo, {}, &stage_report);
+  const plans::Enhanced en = plans::Enhance(sheet.rectified, {});
+  const plans::PlanRegion region = plans::FindPlanRegion(en, {});
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, region.px_per_m_estimate, {}, &stage_report);
+  ASSERT_EQ(fp.inside.size(), cv::Size(669, 517));
+  for (const cv::Point outside : {cv::Point(100, 30), cv::Point(500, 490)}) EXPECT_EQ(fp.inside(outside), 0) << outside;
+  EXPECT_NE(fp.inside(250, 250), 0);
+}
+
 TEST(PlanRealData, PanelsBelowTheRenderedPlanAreNoSpaces) {
   // The product render has an instruction panel and a legend table framed in thin lines a few
   // pixels below the plan; they were closed into its region (37 spaces, ten in the panels).

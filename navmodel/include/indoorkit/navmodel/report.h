@@ -96,6 +96,7 @@ enum class Code : int {
   kPlanCorridorsJoined = 1425,
   kPlanExitsMoved = 1426,
   kPlanSheetFromLines = 1427,
+  kPlanRegionFillsPicture = 1428,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
