@@ -393,6 +393,17 @@ bool QuadFromLines(const cv::Mat1b& gray, const cv::Mat1b& edges, double min_are
   return false;
 }
 
+// The grey level that the given share of the mask's pixels reach or exceed (0.5: the median).
+double Level(const cv::Mat1b& gray, const cv::Mat1b& mask, double share) {
+  int hist[256] = {0}, n = 0;
+  for (int y = 0; y < gray.rows; ++y)
+    for (int x = 0; x < gray.cols; ++x)
+      if (mask(y, x)) ++hist[gray(y, x)], ++n;
+  for (int v = 255, above = 0; v >= 0; --v)
+    if ((above += hist[v]) >= share * n) return double(v);
+  return 0.0;
+}
+
 }  // namespace
 
 }  // namespace indoorkit::plans
@@ -423,6 +434,7 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(edges, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
   const double img_area = double(small.cols) * small.rows;
+  const int long_side = std::max(small.cols, small.rows);
   // Candidates: large convex quadrilaterals whose inside is bright.
   struct Cand {
     std::vector<cv::Point> contour;
@@ -466,6 +478,25 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
     cv::Mat1b mask = cv::Mat1b::zeros(small.size());
     cv::fillConvexPoly(mask, q, 255);
     const double bright = cv::mean(gray, mask)[0];
+    {
+      // A quad drawn on the paper (a building's closed outer wall on a scan or a render, a
+      // panel's frame) has the same paper beyond its line: the band 1.5-4 % of the long side
+      // out from it is, by its median, as bright as the paper inside (its 90th percentile;
+      // 0.95 at least). A sheet's or a board's edge has the wall beyond it, or its frame
+      // (generated photos, the largest quad: 0.60-0.85). Taken for a frame, a scan's outer
+      // wall had the plan cut out inside it, its rooms at the picture's edge. Where most of
+      // that band lies outside the picture, nothing is told: a render's thin border drawn a
+      // few pixels from its edge (the real simple_capture) is its sheet's outline.
+      const int r1 = std::max(2, int(0.015 * long_side)), r2 = std::max(r1 + 2, int(0.04 * long_side));
+      const cv::Rect roi = (cv::boundingRect(q) - cv::Point(r2, r2) + cv::Size(2 * r2, 2 * r2)) & cv::Rect(cv::Point(0, 0), small.size());
+      cv::Mat1b near, far;
+      cv::dilate(mask(roi), near, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r1 + 1, 2 * r1 + 1)));
+      cv::dilate(mask(roi), far, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r2 + 1, 2 * r2 + 1)));
+      const cv::Mat1b band = far & ~near;
+      const double whole_band = cv::arcLength(q, true) * (r2 - r1) + M_PI * (r2 * r2 - r1 * r1);
+      if (cv::countNonZero(band) >= 0.6 * whole_band && Level(gray(roi), band, 0.5) >= 0.95 * Level(gray(roi), mask(roi), 0.1))
+        continue;
+    }
     cands.push_back({c, q, a, bright});
   }
   if (cands.empty()) {
@@ -508,15 +539,7 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
   // pixels, the 90th percentile, clearly darker than the inner quad's), the inner quad is the
   // sheet or its board. A sheet round its plan's outline, a title band and panels darkening
   // it, has paper in that ring (seed 253).
-  auto bright_level = [&](const cv::Mat1b& mask) {
-    int hist[256] = {0}, n = 0;
-    for (int y = 0; y < gray.rows; ++y)
-      for (int x = 0; x < gray.cols; ++x)
-        if (mask(y, x)) ++hist[gray(y, x)], ++n;
-    for (int v = 255, above = 0; v >= 0; --v)
-      if ((above += hist[v]) >= 0.1 * n) return double(v);
-    return 0.0;
-  };
+  auto bright_level = [&](const cv::Mat1b& mask) { return Level(gray, mask, 0.1); };
   for (;;) {
     const Cand* inner = nullptr;
     for (const auto& c : cands) {

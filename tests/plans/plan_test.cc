@@ -199,6 +199,41 @@ TEST(PlanStages, ARoomInThickWallsOnAScanIsNoSheet) {
   EXPECT_EQ(r.Count(Code::kPlanNoSheetQuad), 1u);
 }
 
+TEST(PlanStages, ABuildingsClosedOuterWallOnAScanIsNoSheetsFrame) {
+  // A render of a plan: a building whose outer wall runs closed round it, 60 px in from the
+  // picture's edge, a title above; twelve rooms along a corridor. The wall's outline is a
+  // bright quad with a band round it, and it was taken for a frame round the sheet: the plan
+  // was cut out inside the wall, its rooms at the picture's edge (5 of 13 spaces). The paper
+  // beyond the wall is the paper inside it.
+  cv::Mat3b scan(1000, 1400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0), paper(250, 250, 250);
+  const cv::Rect b(60, 120, 1280, 820);
+  cv::putText(scan, "EVACUATION PLAN", cv::Point(60, 100), cv::FONT_HERSHEY_SIMPLEX, 1.5, k, 3, cv::LINE_AA);
+  cv::rectangle(scan, b, k, 14);
+  const int cy = b.y + b.height / 2;
+  for (const int y : {cy - 40, cy + 40}) cv::line(scan, cv::Point(b.x, y), cv::Point(b.br().x, y), k, 6);
+  for (int i = 0; i < 6; ++i) {
+    const int x = b.x + i * b.width / 6;
+    if (i > 0) {
+      cv::line(scan, cv::Point(x, b.y), cv::Point(x, cy - 40), k, 6);
+      cv::line(scan, cv::Point(x, cy + 40), cv::Point(x, b.br().y), k, 6);
+    }
+    for (const int y : {cy - 40, cy + 40}) cv::line(scan, cv::Point(x + 40, y), cv::Point(x + 70, y), paper, 8);  // doors
+    cv::putText(scan, std::to_string(101 + i), cv::Point(x + 40, b.y + 120), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+    cv::putText(scan, std::to_string(201 + i), cv::Point(x + 40, cy + 160), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  }
+  cv::line(scan, cv::Point(b.x + 60, cy), cv::Point(b.br().x - 60, cy), cv::Scalar(60, 160, 30), 4);  // the route
+  cv::GaussianBlur(scan, scan, cv::Size(0, 0), 0.8);
+  Report r;
+  const plans::SheetResult res = plans::FindAndRectifySheet(scan, SheetOptions{}, &r);
+  EXPECT_FALSE(res.found);
+  EXPECT_EQ(r.Count(Code::kPlanSheetFrame), 0u);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(res.rectified, opt);
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 13u) << "twelve rooms and the corridor";
+}
+
 TEST(PlanStages, SheetInAFrameIsCutOutOfItWithItsOwnAspect) {
   // An A-series sheet (1.414) in a black frame 50 px wide all round: the frame's outline is
   // the bright quad's (1.373); the sheet's aspect is the sheet's, with a dark title band
