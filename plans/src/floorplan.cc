@@ -1136,7 +1136,23 @@ cv::Mat1b SplitAtRoomLabels(const Enhanced& e, const cv::Mat1b& free_all, const 
     const cv::Rect pad = Padded(b - roi.tl(), 4, glyphs.size());
     if (pad.area() > 0) glyphs(pad).setTo(0);
   }
-  const std::vector<cv::Rect> words = GlyphWords(glyphs, s, 4);
+  std::vector<cv::Rect> words = GlyphWords(glyphs, s, 4);
+  {
+    // Words framed by signal colour (over half the ring half their height round them) are a
+    // sign's pictogram (a running man's dark outline inside an exit sign's white box, 0.56-
+    // 0.63: the real simple_capture_project's big room was cut between two exit signs), not
+    // a room's label on the paper (beside a route line or a sign: up to 0.44 on seeds 67 and
+    // 267, where a quarter had dropped labels).
+    size_t kept = 0;
+    for (const cv::Rect& w : words) {
+      const int pad = std::max(2, w.height / 2);
+      const cv::Rect around = Padded(w, pad, colour.size());
+      const int ring = around.area() - w.area();
+      if (ring > 0 && cv::countNonZero(colour(around)) - cv::countNonZero(colour(w)) > 0.5 * ring) continue;
+      words[kept++] = w;
+    }
+    words.resize(kept);
+  }
   if (words.size() < 2) return cuts_all;
   // Numbers are the tallest class: words at least 0.7 of the 80th percentile height.
   std::vector<int> wh;

@@ -664,6 +664,29 @@ TEST(PlanStages, FaintHairlinePartitionIsAWall) {
   EXPECT_EQ(plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r).spaces.size(), 1u);
 }
 
+TEST(PlanStages, TheTextInsideExitSignsIsNoRoomLabel) {
+  // One room with no label, two exit signs on its route: each a green box with a white
+  // field, dark strokes in it (a running man's outline: the real simple_capture_project's
+  // room was cut between two such signs, taken for two labels).
+  cv::Mat3b img(700, 1000, cv::Vec3b(245, 245, 245));
+  const cv::Scalar k(0, 0, 0);
+  cv::rectangle(img, cv::Rect(100, 100, 800, 500), k, 14);
+  cv::line(img, cv::Point(100, 350), cv::Point(115, 350), cv::Scalar(245, 245, 245), 40);  // its door
+  cv::line(img, cv::Point(130, 450), cv::Point(870, 450), cv::Scalar(60, 160, 30), 6);  // the route
+  for (const int x : {250, 690}) {
+    cv::rectangle(img, cv::Rect(x, 160, 90, 60), cv::Scalar(60, 160, 30), cv::FILLED);
+    cv::rectangle(img, cv::Rect(x + 13, 180, 58, 20), cv::Scalar(245, 245, 245), cv::FILLED);
+    for (int i = 0; i < 4; ++i) cv::rectangle(img, cv::Rect(x + 16 + 15 * i, 182, 7, 16), k, cv::FILLED);
+  }
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 1u);
+  EXPECT_EQ(r.Count(Code::kPlanSplitAtLabels), 0u);
+}
+
 TEST(PlanStages, ALabelSplitCutsPastAPartitionsStub) {
   // Two labelled rooms whose partition the photo kept only as a stub from the outer wall: it
   // crosses the line between the labels and ends just past their row (a label's height).

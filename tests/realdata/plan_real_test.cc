@@ -64,12 +64,16 @@ TEST(PlanRealData, BothRealPlansGiveAPlausibleModel) {
 
 TEST(PlanRealData, TheUpstreamCropOfThePlanIsAPlanToo) {
   // simple_capture_project.jpg is the plan alone, cropped to its walls: it was "no plan
-  // drawing found". Looked at (eighth-and-twentieth session): four spaces, the paper beyond
-  // the walls (the notch at the upper left, the strip below the exit) outside.
+  // drawing found". Looked at (twenty-third session): three spaces (the small room at the
+  // left; the large room, with the vestibule above it, whose door an exit sign hides; the
+  // room at the right), the paper beyond the walls (the notch at the upper left, the strip
+  // below the exit) outside. The exit signs' pictograms are no room labels: the large room
+  // was cut between two of them.
   const std::string path = test::SharedPath("data/plans/ermakovss/simple_capture_project.jpg");
   Report report;
   const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
   EXPECT_GT(report.Count(Code::kPlanRegionFillsPicture), 0u);
+  EXPECT_EQ(report.Count(Code::kPlanSplitAtLabels), 0u);
   ASSERT_EQ(r.building.storeys.size(), 1u);
   EXPECT_GE(r.building.storeys[0].spaces.size(), 3u);
   EXPECT_LE(r.building.storeys[0].spaces.size(), 6u);
