@@ -427,6 +427,17 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
   pr.box = box_of(main);
   if (too_small(main)) throw InputError("no plan drawing found on the sheet (the largest drawing is too small)");
   pr.region = labels == main;
+  if (pr.fills_picture) {
+    // A sheet photographed and rectified keeps a sliver of what lies round it along its
+    // edge, a line of ink a few pixels wide that closes the paper between the walls and the
+    // edge (the crop photographed on a wall: the notch and the strip below were rooms again).
+    // A band of 0.4 % of the long side along the edge is no part of the drawing.
+    const int band = std::max(2, int(0.004 * long_side));
+    pr.region.rowRange(0, band).setTo(0);
+    pr.region.rowRange(pr.region.rows - band, pr.region.rows).setTo(0);
+    pr.region.colRange(0, band).setTo(0);
+    pr.region.colRange(pr.region.cols - band, pr.region.cols).setTo(0);
+  }
   // The plan region dilated by three closings over `window` (the structures that come so
   // near it are looked at to join it), and whether structure i's ink comes within it there.
   auto near_region = [&](const cv::Rect& window) {

@@ -526,12 +526,11 @@ TEST(PlanStages, TwoRowsOfRoomsAlongAWideCorridorOpenAtItsEndsAreOnePlan) {
   EXPECT_GT(region.box.y, 380) << "the title is no part of the plan: " << region.box;
 }
 
-TEST(PlanStages, APlanCroppedToItsWallsIsThePlanAndWhatLiesBeyondThemIsOutside) {
-  // A picture cropped close round the drawing (the real simple_capture_project): an L whose
-  // walls run a few pixels from the picture's edge, a notch of paper at the upper left and a
-  // strip below, an exit in the lower wall. It was "no plan drawing found" (every structure
-  // touched the edge); then, with the edge taken for ink by the closing, the notch and the
-  // strip (through the exit) were rooms.
+// A picture cropped close round the drawing (the real simple_capture_project): an L whose
+// walls run a few pixels from the picture's edge, a notch of paper at the upper left and a
+// strip below, an exit in the lower wall. With `sliver`, the crop photographed and rectified:
+// a line of what lay round it, 2 px, along the picture's edge.
+void ExpectTheCroppedPlanFound(bool sliver) {
   cv::Mat3b img(600, 900, cv::Vec3b(245, 245, 245));
   const cv::Scalar k(0, 0, 0), paper(245, 245, 245);
   const std::vector<cv::Point> shell = {{300, 6}, {892, 6}, {892, 570}, {6, 570}, {6, 40}, {300, 40}};
@@ -542,6 +541,7 @@ TEST(PlanStages, APlanCroppedToItsWallsIsThePlanAndWhatLiesBeyondThemIsOutside) 
   cv::line(img, cv::Point(265, 420), cv::Point(265, 599), cv::Scalar(60, 160, 30), 4);
   cv::putText(img, "A1", cv::Point(250, 320), cv::FONT_HERSHEY_SIMPLEX, 1.5, k, 4, cv::LINE_AA);
   cv::putText(img, "A2", cv::Point(680, 320), cv::FONT_HERSHEY_SIMPLEX, 1.5, k, 4, cv::LINE_AA);
+  if (sliver) cv::rectangle(img, cv::Rect(0, 0, img.cols, img.rows), cv::Scalar(90, 100, 110), 4);
   cv::GaussianBlur(img, img, cv::Size(0, 0), 1.0);
   ExtractOptions opt;
   const plans::Enhanced en = plans::Enhance(img, opt);
@@ -557,6 +557,17 @@ TEST(PlanStages, APlanCroppedToItsWallsIsThePlanAndWhatLiesBeyondThemIsOutside) 
   int exits = 0;
   for (const auto& d : fp.doors) exits += d.exit;
   EXPECT_EQ(exits, 1);
+}
+
+TEST(PlanStages, APlanCroppedToItsWallsIsThePlanAndWhatLiesBeyondThemIsOutside) {
+  // It was "no plan drawing found" (every structure touched the edge); then, with the edge
+  // taken for ink by the closing, the notch and the strip (through the exit) were rooms.
+  ExpectTheCroppedPlanFound(false);
+}
+
+TEST(PlanStages, TheSliverRoundAPhotographedCropIsNoWall) {
+  // The line along the edge closed the notch and the strip: rooms again.
+  ExpectTheCroppedPlanFound(true);
 }
 
 TEST(PlanStages, NorthArrowGivesTheSheetsNorth) {

@@ -64,19 +64,19 @@ TEST(PlanRealData, BothRealPlansGiveAPlausibleModel) {
 
 TEST(PlanRealData, TheUpstreamCropOfThePlanIsAPlanToo) {
   // simple_capture_project.jpg is the plan alone, cropped to its walls: it was "no plan
-  // drawing found". Looked at (twenty-third session): three spaces (the small room at the
-  // left; the large room, with the vestibule above it, whose door an exit sign hides; the
-  // room at the right), the paper beyond the walls (the notch at the upper left, the strip
-  // below the exit) outside. The exit signs' pictograms are no room labels: the large room
-  // was cut between two of them.
+  // drawing found". Looked at (twenty-third session): four spaces (the narrow room at the
+  // left, the large room, the vestibule above it with its door beneath an exit sign, the
+  // room at the right), four doors and the exit, the paper beyond the walls (the notch at
+  // the upper left, the strip below the exit) outside. The exit signs' pictograms are no
+  // room labels: the large room was cut between two of them.
   const std::string path = test::SharedPath("data/plans/ermakovss/simple_capture_project.jpg");
   Report report;
   const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
   EXPECT_GT(report.Count(Code::kPlanRegionFillsPicture), 0u);
   EXPECT_EQ(report.Count(Code::kPlanSplitAtLabels), 0u);
   ASSERT_EQ(r.building.storeys.size(), 1u);
-  EXPECT_GE(r.building.storeys[0].spaces.size(), 3u);
-  EXPECT_LE(r.building.storeys[0].spaces.size(), 6u);
+  EXPECT_GE(r.building.storeys[0].spaces.size(), 4u);
+  EXPECT_LE(r.building.storeys[0].spaces.size(), 5u);
   const cv::Mat3b photo = plans::DecodePhoto(Bytes(path), path);
   Report stage_report;
   const plans::SheetResult sheet = plans::FindAndRectifySheet(photo, {}, &stage_report);
@@ -86,6 +86,32 @@ TEST(PlanRealData, TheUpstreamCropOfThePlanIsAPlanToo) {
   ASSERT_EQ(fp.inside.size(), cv::Size(669, 517));
   for (const cv::Point outside : {cv::Point(100, 30), cv::Point(500, 490)}) EXPECT_EQ(fp.inside(outside), 0) << outside;
   EXPECT_NE(fp.inside(250, 250), 0);
+}
+
+TEST(PlanRealData, TheUpstreamCropPhotographedOnAWallIsItsPlan) {
+  // The crop printed and photographed obliquely on a wall: the sheet is found and rectified,
+  // and a sliver of the wall stays along its edge; it closed the notch and the strip below
+  // the plan, which were rooms.
+  const std::string path = test::SharedPath("data/plans/ermakovss/simple_capture_project.jpg");
+  const cv::Mat3b crop = plans::DecodePhoto(Bytes(path), path);
+  cv::Mat3b photo(1800, 2400, cv::Vec3b(150, 170, 185));
+  const std::vector<cv::Point2f> src = {{0, 0}, {float(crop.cols), 0}, {float(crop.cols), float(crop.rows)}, {0, float(crop.rows)}};
+  const std::vector<cv::Point2f> dst = {{520, 300}, {1880, 420}, {1930, 1380}, {350, 1500}};
+  cv::warpPerspective(crop, photo, cv::getPerspectiveTransform(src, dst), photo.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+  cv::GaussianBlur(photo, photo, cv::Size(0, 0), 1.0);
+  Report report;
+  const plans::SheetResult sheet = plans::FindAndRectifySheet(photo, {}, &report);
+  ASSERT_TRUE(sheet.found);
+  const plans::Enhanced en = plans::Enhance(sheet.rectified, {});
+  const plans::PlanRegion region = plans::FindPlanRegion(en, {});
+  EXPECT_TRUE(region.fills_picture);
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, region.px_per_m_estimate, {}, &report);
+  const cv::Size n = fp.inside.size();
+  for (const cv::Point2d at : {cv::Point2d(0.15, 0.06), cv::Point2d(0.75, 0.95)})  // the notch, the strip
+    EXPECT_EQ(fp.inside(int(at.y * n.height), int(at.x * n.width)), 0) << at;
+  EXPECT_NE(fp.inside(n.height / 2, n.width / 2), 0);
+  EXPECT_GE(fp.spaces.size(), 4u);
+  EXPECT_LE(fp.spaces.size(), 5u);
 }
 
 TEST(PlanRealData, PanelsBelowTheRenderedPlanAreNoSpaces) {
