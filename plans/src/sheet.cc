@@ -489,10 +489,9 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
       // few pixels from its edge (the real simple_capture) is its sheet's outline.
       const int r1 = std::max(2, int(0.015 * long_side)), r2 = std::max(r1 + 2, int(0.04 * long_side));
       const cv::Rect roi = (cv::boundingRect(q) - cv::Point(r2, r2) + cv::Size(2 * r2, 2 * r2)) & cv::Rect(cv::Point(0, 0), small.size());
-      cv::Mat1b near, far;
-      cv::dilate(mask(roi), near, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r1 + 1, 2 * r1 + 1)));
-      cv::dilate(mask(roi), far, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r2 + 1, 2 * r2 + 1)));
-      const cv::Mat1b band = far & ~near;
+      cv::Mat1f out;
+      cv::distanceTransform(~mask(roi), out, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+      const cv::Mat1b band = (out > r1) & (out <= r2);
       const double whole_band = cv::arcLength(q, true) * (r2 - r1) + M_PI * (r2 * r2 - r1 * r1);
       if (cv::countNonZero(band) >= 0.6 * whole_band && Level(gray(roi), band, 0.5) >= 0.95 * Level(gray(roi), mask(roi), 0.1))
         continue;
