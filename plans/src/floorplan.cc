@@ -2841,6 +2841,31 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       ++narrow;
       continue;
     }
+    {
+      // Nor is a long network of such strips, wider only where they cross or open into a
+      // gap: the cores of walls drawn as two lines (a render's hollow walls: the cores,
+      // joined at the junctions and the door gaps, were one corridor through every wall).
+      // Where the region is thin on average (its area under half a metre times half its
+      // rim), its skeleton says: three quarters of it narrower than half a metre, and it
+      // runs on for eight times that width.
+      const double min_w = opt.min_space_width_m * s;
+      if (area < 0.5 * min_w * 0.5 * cv::countNonZero(ring)) {
+        cv::Mat1b skel;
+        cv::ximgproc::thinning(m, skel, cv::ximgproc::THINNING_ZHANGSUEN);
+        std::vector<float> along;
+        for (int y = 0; y < skel.rows; ++y)
+          for (int x = 0; x < skel.cols; ++x)
+            if (skel(y, x)) along.push_back(mdt(y, x));
+        if (!along.empty()) {
+          std::nth_element(along.begin(), along.begin() + long(0.75 * double(along.size() - 1)), along.end());
+          const double w75 = 2.0 * along[size_t(0.75 * double(along.size() - 1))];
+          if (w75 < min_w && double(along.size()) > 8 * w75) {
+            ++narrow;
+            continue;
+          }
+        }
+      }
+    }
     std::vector<std::vector<cv::Point>> cs;
     std::vector<cv::Vec4i> hier;
     cv::findContours(m | (grown(pad) == i), cs, hier, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE, pad.tl());

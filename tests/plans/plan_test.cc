@@ -698,6 +698,40 @@ TEST(PlanStages, TheTextInsideExitSignsIsNoRoomLabel) {
   EXPECT_EQ(r.Count(Code::kPlanSplitAtLabels), 0u);
 }
 
+TEST(PlanStages, TheCoresOfWallsDrawnAsTwoLinesAreNoSpace) {
+  // A render whose walls are drawn hollow: two lines 2 px thick, 8 px of paper between
+  // them. Twelve rooms along a corridor, doors in the corridor's walls. The cores between
+  // the lines, joined where the walls meet and where the doors open, were one space running
+  // through every wall, wider than half a metre only at its crossings.
+  cv::Mat3b img(1000, 1400, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(0, 0, 0), paper(250, 250, 250);
+  const cv::Rect b(60, 120, 1280, 820);
+  const int cy = b.y + b.height / 2;
+  std::vector<std::pair<cv::Point, cv::Point>> walls = {{b.tl(), {b.br().x, b.y}}, {{b.br().x, b.y}, b.br()},
+                                                        {b.br(), {b.x, b.br().y}}, {{b.x, b.br().y}, b.tl()},
+                                                        {{b.x, cy - 40}, {b.br().x, cy - 40}}, {{b.x, cy + 40}, {b.br().x, cy + 40}}};
+  for (int i = 1; i < 6; ++i) {
+    const int x = b.x + i * b.width / 6;
+    walls.push_back({{x, b.y}, {x, cy - 40}});
+    walls.push_back({{x, cy + 40}, {x, b.br().y}});
+  }
+  for (const auto& [p, q] : walls) cv::line(img, p, q, k, 12, cv::LINE_8);
+  for (const auto& [p, q] : walls) cv::line(img, p, q, paper, 8, cv::LINE_8);
+  for (int i = 0; i < 6; ++i) {
+    const int x = b.x + i * b.width / 6 + 40;
+    for (const int y : {cy - 40, cy + 40}) cv::rectangle(img, cv::Rect(x, y - 12, 30, 24), paper, cv::FILLED);  // doors
+    cv::putText(img, std::to_string(101 + i), cv::Point(x, b.y + 120), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+    cv::putText(img, std::to_string(201 + i), cv::Point(x, cy + 160), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);
+  }
+  cv::line(img, cv::Point(b.x + 60, cy), cv::Point(b.br().x - 60, cy), cv::Scalar(60, 160, 30), 4);  // the route
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 0.8);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 18.5, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 13u) << "twelve rooms and the corridor";
+}
+
 TEST(PlanStages, ALabelSplitCutsPastAPartitionsStub) {
   // Two labelled rooms whose partition the photo kept only as a stub from the outer wall: it
   // crosses the line between the labels and ends just past their row (a label's height).
