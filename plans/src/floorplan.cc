@@ -2846,8 +2846,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // gap: the cores of walls drawn as two lines (a render's hollow walls: the cores,
       // joined at the junctions and the door gaps, were one corridor through every wall).
       // Where the region is thin on average (its area under half a metre times half its
-      // rim), its skeleton says: three quarters of it narrower than half a metre, and it
-      // runs on for eight times that width.
+      // perimeter; the ring round it is two pixels wide), its skeleton says: three quarters
+      // of it narrower than half a metre, and it runs on for eight times that width.
       const double min_w = opt.min_space_width_m * s;
       if (area < 0.5 * min_w * 0.5 * cv::countNonZero(ring)) {
         cv::Mat1b skel;
