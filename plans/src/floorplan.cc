@@ -2857,8 +2857,9 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
           for (int x = 0; x < skel.cols; ++x)
             if (skel(y, x)) along.push_back(mdt(y, x));
         if (!along.empty()) {
-          std::nth_element(along.begin(), along.begin() + long(0.75 * double(along.size() - 1)), along.end());
-          const double w75 = 2.0 * along[size_t(0.75 * double(along.size() - 1))];
+          const auto q3 = along.begin() + long(0.75 * double(along.size() - 1));
+          std::nth_element(along.begin(), q3, along.end());
+          const double w75 = 2.0 * *q3;
           if (w75 < min_w && double(along.size()) > 8 * w75) {
             ++narrow;
             continue;

@@ -217,13 +217,10 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // cut short by a sign, a landing's lines counted on) vote, as they give the storey height
   // below: a comb of a few lines beside the true flights is no staircase (seed 152: six
   // steps, its treads farther apart, and the plan matched again on a neighbour).
-  auto makes_storey = [&](int steps) {
-    const double h = steps * opt.riser_m;
-    return h >= 2.2 && h <= 6.0;
-  };
+  auto makes_storey = [](double height_m) { return height_m >= 2.2 && height_m <= 6.0; };
   std::vector<double> treads;
   for (const auto& st : fp.stairs)
-    if (makes_storey(st.steps)) treads.push_back(st.tread_px);
+    if (makes_storey(st.steps * opt.riser_m)) treads.push_back(st.tread_px);
   if (!candidates.empty() && !treads.empty()) {
     std::sort(treads.begin(), treads.end());
     const double s_treads = treads[treads.size() / 2] / 0.285;
@@ -311,7 +308,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   std::vector<int> steps;
   for (const auto& st : fp.stairs) {
     const double h = st.steps * opt.riser_m;
-    const bool storey = makes_storey(st.steps);
+    const bool storey = makes_storey(h);
     if (storey) steps.push_back(st.steps);
     rep->Add(Code::kPlanStairsCounted, Severity::kInfo, "stairs", "",
              std::to_string(st.steps) + " steps counted at (" + std::to_string(st.Centre().x) + ", " +

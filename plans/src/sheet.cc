@@ -538,7 +538,6 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
   // pixels, the 90th percentile, clearly darker than the inner quad's), the inner quad is the
   // sheet or its board. A sheet round its plan's outline, a title band and panels darkening
   // it, has paper in that ring (seed 253).
-  auto bright_level = [&](const cv::Mat1b& mask) { return Level(gray, mask, 0.1); };
   for (;;) {
     const Cand* inner = nullptr;
     for (const auto& c : cands) {
@@ -552,7 +551,7 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
     cv::fillConvexPoly(in, inner->quad, 255);
     cv::fillConvexPoly(ring, best->quad, 255);
     ring &= ~in;
-    if (bright_level(ring) >= 0.92 * bright_level(in)) break;
+    if (Level(gray, ring, 0.1) >= 0.92 * Level(gray, in, 0.1)) break;
     best = inner;
   }
   res.found = true;
