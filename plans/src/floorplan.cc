@@ -405,20 +405,30 @@ PlanRegion FindPlanRegion(const Enhanced& e, const ExtractOptions& opt) {
     const cv::Rect bb = box_of(i);
     return bb.width < 0.08 * e.dark.cols && bb.height < 0.08 * e.dark.rows;
   };
-  if ((main == 0 || ink[size_t(main)] < 0.001 * e.dark.total() || too_small(main)) && !order.empty()) {
-    // Nothing clear of the sheet's edges and inside them: the picture may be the plan itself,
-    // cropped close to its walls (the real simple_capture_project, the upstream crop of
-    // simple_capture, had "no plan drawing found"), or a scan whose plan spans it as a
-    // drawing border would (a closed outer wall a few percent in). The structure of most
-    // ink is taken where it is a line drawing, not a photographed surface or a bare frame:
-    // a hundredth of the picture's pixels ink at least, under 0.4 of its box, and some of
-    // its ink (3 %) inside its box's inner part (its walls, not only its rim: a frame's
-    // ink is all at its box's edge).
-    const int i = order.front();
+  // The picture may be the plan itself, cropped close to its walls (the real
+  // simple_capture_project, the upstream crop of simple_capture, had "no plan drawing
+  // found"; floor-plan rasters drawn to the picture's edge had a table symbol or a plant
+  // beside the building taken for the plan), or a scan whose plan spans it as a drawing
+  // border would (a closed outer wall a few percent in). A structure touching the edge is
+  // taken where it is a line drawing, not a photographed surface or a bare frame: a
+  // hundredth of the picture's pixels ink at least, under 0.4 of its box, and some of its
+  // ink (3 %) inside its box's inner part (its walls, not only its rim: a frame's ink is
+  // all at its box's edge).
+  auto line_drawing = [&](int i) {
     const cv::Rect bb = box_of(i);
     const cv::Rect inner(bb.x + bb.width / 10, bb.y + bb.height / 10, bb.width * 8 / 10, bb.height * 8 / 10);
     const int inner_ink = cv::countNonZero(e.dark(inner) & (labels(inner) == i));
-    if (ink[size_t(i)] >= 0.01 * e.dark.total() && ink[size_t(i)] < 0.4 * bb.area() && inner_ink >= 0.03 * ink[size_t(i)]) {
+    return ink[size_t(i)] >= 0.01 * e.dark.total() && ink[size_t(i)] < 0.4 * bb.area() && inner_ink >= 0.03 * ink[size_t(i)];
+  };
+  // It is taken where nothing clear of the edge qualifies, or where it outscores what does
+  // by more than ten times: the drawings touching the edge of the real rasters scored
+  // 390-680 times the table in a room or the plant in the garden clear of them. (Of 142
+  // generated photos, 33 had a line drawing touching the edge round the plan, a CAD sheet's
+  // frame with its title block all but one, scoring up to 4 times the plan inside it.)
+  if (!order.empty() && order.front() != main && line_drawing(order.front())) {
+    const int i = order.front();
+    const double score = double(ink[size_t(i)]) * (1 + cells(i));
+    if (main == 0 || ink[size_t(main)] < 0.001 * e.dark.total() || too_small(main) || score > 10 * main_score) {
       main = i;
       pr.fills_picture = true;
     }

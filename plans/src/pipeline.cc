@@ -150,7 +150,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   lap("scalebar");
   if (region.fills_picture)
     rep->Add(Code::kPlanRegionFillsPicture, Severity::kInfo, "region", "",
-             "no drawing stands clear of the picture's edge: the picture is taken as the plan itself");
+             "the drawing reaches the picture's edge and nothing clear of it compares: the picture is taken as the plan itself");
   if (region.trimmed_px > 0)
     rep->Add(Code::kPlanPanelsCut, Severity::kInfo, "region", "",
              std::to_string(region.trimmed_px) + " px of thin-line drawing beside the building's shell (legend, instruction panels) cut off the plan region");

@@ -120,7 +120,7 @@ struct PlanRegion {
   std::vector<std::vector<cv::Point>> holes;  // courtyards: large empty holes of the outline
   double exterior_wall_px = 0, px_per_m_estimate = 0;  // from the thickest strokes
   int trimmed_px = 0;  // thin-ink panels beside the shell cut off the region (pixels)
-  bool fills_picture = false;  // no drawing stood clear of the edge: the picture is the plan
+  bool fills_picture = false;  // the drawing reaches the picture's edge: the picture is the plan
 };
 
 /// Finds the plan drawing on the sheet, separated from legend, title, panels and insets.

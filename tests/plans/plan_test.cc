@@ -570,6 +570,43 @@ TEST(PlanStages, TheSliverRoundAPhotographedCropIsNoWall) {
   ExpectTheCroppedPlanFound(true);
 }
 
+TEST(PlanStages, AFloorPlanDrawnToThePicturesEdgeIsThePlanNotTheTableInsideIt) {
+  // A floor-plan raster (an estate agent's, an architect's) whose walls run to the picture's
+  // edge, a small framed table in its largest room: the table, the only structure clear of
+  // the edge, was taken for the plan (the real floorplantoblender3d example2: 0 spaces).
+  cv::Mat3b img(600, 900, cv::Vec3b(250, 250, 250));
+  const cv::Scalar k(20, 20, 20), paper(250, 250, 250);
+  cv::rectangle(img, cv::Point(20, 20), cv::Point(895, 580), k, 10);  // to the right edge
+  cv::line(img, cv::Point(330, 20), cv::Point(330, 580), k, 8);
+  cv::line(img, cv::Point(20, 300), cv::Point(330, 300), k, 8);
+  cv::line(img, cv::Point(620, 20), cv::Point(620, 580), k, 8);
+  cv::line(img, cv::Point(620, 260), cv::Point(899, 260), k, 8);
+  for (const cv::Point door : {cv::Point(330, 140), cv::Point(330, 420), cv::Point(620, 420), cv::Point(620, 120)}) {
+    // A door: the gap, its leaf and the arc it swings through.
+    cv::line(img, door, door + cv::Point(0, 30), paper, 10);
+    cv::line(img, door, door + cv::Point(30, 0), k, 2);
+    cv::ellipse(img, door, cv::Size(30, 30), 0, 0, 90, k, 1, cv::LINE_AA);
+  }
+  for (const cv::Point at : {cv::Point(120, 170), cv::Point(120, 450), cv::Point(700, 150), cv::Point(700, 430)})
+    cv::putText(img, "bed", at, cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2, cv::LINE_AA);  // rooms drawn empty are courtyards
+  const cv::Rect table(430, 270, 90, 36);  // two rows of two cells, with a figure in each
+  cv::rectangle(img, table, k, 2);
+  cv::line(img, cv::Point(475, 270), cv::Point(475, 306), k, 2);
+  cv::line(img, cv::Point(430, 288), cv::Point(520, 288), k, 2);
+  for (const cv::Point at : {cv::Point(436, 285), cv::Point(481, 285), cv::Point(436, 303), cv::Point(481, 303)})
+    cv::putText(img, "18", at, cv::FONT_HERSHEY_SIMPLEX, 0.45, k, 1, cv::LINE_AA);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 0.8);
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  const plans::PlanRegion region = plans::FindPlanRegion(en, opt);
+  EXPECT_TRUE(region.fills_picture);
+  EXPECT_GT(region.box.width, 0.9 * img.cols);
+  EXPECT_GT(region.box.height, 0.9 * img.rows);
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, region, 30.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 5u);
+}
+
 TEST(PlanStages, NorthArrowGivesTheSheetsNorth) {
   for (double deg : {0.0, 37.0, 90.0, 165.0, 200.0, 271.0}) {
     cv::Mat3b img = SheetWithPlan();

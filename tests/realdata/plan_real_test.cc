@@ -133,5 +133,29 @@ TEST(PlanRealData, PanelsBelowTheRenderedPlanAreNoSpaces) {
   EXPECT_GE(r.building.storeys[0].spaces.size(), 20u);
 }
 
+TEST(PlanRealData, FloorPlanRastersDrawnToTheirEdgeAreTheirPlans) {
+  // Estate agents' and architects' floor plans (no evacuation plans, no signal colours) whose
+  // drawing runs to the picture's edge: the structure clear of the edge that was taken for
+  // the plan was a framed table, a plant in the garden, a text label (0 spaces each). Looked
+  // at (twenty-fourth session): example2's rooms and balcony found, the strip between its
+  // outer wall and the dimension lines a corridor; example3's rooms but for the tiled
+  // bathrooms; 45765448's bedrooms, reception room and hall, its bathrooms and kitchen filled
+  // with fixtures.
+  struct Case {
+    const char* file;
+    size_t min_spaces, max_spaces;
+  };
+  for (const Case& c : {Case{"floorplantoblender3d/example2.png", 15, 45}, Case{"floorplantoblender3d/example3.png", 8, 20},
+                        Case{"deepfloorplan_demo/45765448.jpg", 4, 15}}) {
+    const std::string path = test::SharedPath(std::string("data/floorplans/") + c.file);
+    Report report;
+    const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
+    EXPECT_GT(report.Count(Code::kPlanRegionFillsPicture), 0u) << c.file;
+    ASSERT_EQ(r.building.storeys.size(), 1u) << c.file;
+    EXPECT_GE(r.building.storeys[0].spaces.size(), c.min_spaces) << c.file;
+    EXPECT_LE(r.building.storeys[0].spaces.size(), c.max_spaces) << c.file;
+  }
+}
+
 }  // namespace
 }  // namespace indoorkit
