@@ -20,7 +20,7 @@ std::function<int()> SetupPlan(CLI::App* app) {
     bool timings = false;
   };
   auto a = std::make_shared<Args>();
-  app->add_option("PHOTO", a->photo, "Photo or scan of the evacuation plan, or its drawing cropped out (JPEG or PNG)")->required();
+  app->add_option("PHOTO", a->photo, "Photo or scan of the evacuation plan (upright or sideways), or its drawing cropped out (JPEG or PNG)")->required();
   app->add_option("--osm", a->osm, "OSM XML with the building footprint (for scale, orientation, position)");
   app->add_option("--building", a->building, "The OSM building: way/ID, relation/ID or ID");
   app->add_option("--near", a->near, "The OSM building at or near LAT,LON");

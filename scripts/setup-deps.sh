@@ -7,7 +7,7 @@ set -euo pipefail
 core=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgeographiclib-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libopencv-dev libtesseract-dev libleptonica-dev tesseract-ocr tesseract-ocr-eng
+  libopencv-dev libtesseract-dev libleptonica-dev tesseract-ocr tesseract-ocr-eng tesseract-ocr-osd
   libosmesa6-dev libpcl-dev fonts-dejavu-core libxml2-dev libxml2-utils zlib1g-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libosmium2-dev libprotozero-dev

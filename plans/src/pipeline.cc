@@ -134,6 +134,22 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   lap("sheet");
   plans::Enhanced en = plans::Enhance(sheet.rectified, opt.extract);
   lap("enhance");
+  if (opt.sheet.turn_upright) {
+    plans::UprightDetail how;
+    const int turns = plans::UprightQuarterTurns(en, readers.Get(0), &how);
+    if (turns) {
+      plans::TurnSheet(turns, &sheet, &en);
+      const cv::Vec2d& rc = how.read_confidence;
+      rep->Add(Code::kPlanSheetTurned, Severity::kInfo, "sheet", "",
+               std::string("the sheet's text ran down its columns: the sheet is turned a quarter ") +
+                   (turns == 1 ? "clockwise" : "anticlockwise") +
+                   (how.osd_confidence > 0 ? " (its largest words stand upright so, orientation confidence " + FormatFixed(how.osd_confidence, 1) + ")"
+                    : rc[0] >= 0 ? " (its largest words read with confidence " + FormatFixed(turns == 1 ? rc[0] : rc[1], 0) + " so, " +
+                                       FormatFixed(turns == 1 ? rc[1] : rc[0], 0) + " the other way)"
+                                 : std::string(" (no words to tell the way: clockwise)")));
+    }
+    lap("upright");
+  }
   plans::PlanRegion region;
   try {
     region = plans::FindPlanRegion(en, opt.extract);

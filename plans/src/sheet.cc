@@ -7,6 +7,7 @@
 
 #include "indoorkit/navmodel/error.h"
 #include "stages.h"
+#include "text_reader.h"
 
 namespace indoorkit::plans {
 
@@ -682,6 +683,165 @@ SheetResult FindAndRectifySheet(const cv::Mat3b& photo, const SheetOptions& opt,
                       std::to_string(res.frame_px[3]) + " px (left, top, right, bottom)");
   }
   return res;
+}
+
+namespace {
+// A glyph-sized blob of dark ink (at the working scale of UprightQuarterTurns).
+struct Glyph {
+  cv::Point2f c;
+  int w, h;
+};
+}  // namespace
+
+int UprightQuarterTurns(const Enhanced& e, TextLineReader* reader, UprightDetail* detail) {
+  // Text runs along its lines: a glyph's nearest glyph of like size lies beside it along the
+  // line, not above it (letters stand closer than lines). Counted on a copy of 1600 px long
+  // side at most (the generated labels' glyphs keep 4 px and more), dark ink at two thirds
+  // of the flat-fielded paper; glyphs are blobs 4 px to 4 % of the sheet's short side long,
+  // at most four times as long as wide, filling 15-90 % of their box; neighbours within 1.5
+  // times their size, of like size (1.5 times), at over twice the offset along one axis
+  // than across it. On generated sheets the text's own axis holds 15-90 times the other's
+  // neighbours, on the real plans and rasters 3.5-30 times (two with too little text to
+  // tell: no turn); the sheet is taken as turned where the columns hold 20 neighbours and
+  // three times the rows'.
+  const double f = std::min(1.0, 1600.0 / std::max(e.gray.cols, e.gray.rows));
+  cv::Mat1b g;
+  if (f < 1) cv::resize(e.gray, g, cv::Size(), f, f, cv::INTER_AREA);
+  else g = e.gray;
+  const cv::Mat1b ink = g < 170;
+  cv::Mat1i lab, st;
+  cv::Mat cen;
+  const int n = cv::connectedComponentsWithStats(ink, lab, st, cen, 8, CV_32S);
+  const int max_long = std::max(8, int(0.04 * std::min(g.cols, g.rows)));
+  std::vector<Glyph> glyphs;
+  for (int i = 1; i < n; ++i) {
+    const int w = st(i, cv::CC_STAT_WIDTH), h = st(i, cv::CC_STAT_HEIGHT);
+    const int lo = std::min(w, h), hi = std::max(w, h);
+    if (hi < 4 || hi > max_long || lo < 2 || hi > 4 * lo) continue;
+    const double fill = st(i, cv::CC_STAT_AREA) / double(w * h);
+    if (fill < 0.15 || fill > 0.9) continue;
+    glyphs.push_back({cv::Point2f(float(cen.at<double>(i, 0)), float(cen.at<double>(i, 1))), w, h});
+  }
+  // Nearest neighbours through a grid of cells of the largest glyph's size.
+  const float cell = float(max_long);
+  const int gw = int(g.cols / cell) + 1, gh = int(g.rows / cell) + 1;
+  std::vector<std::vector<int>> grid(size_t(gw * gh));
+  auto cell_of = [&](const cv::Point2f& p) { return cv::Point(std::min(gw - 1, int(p.x / cell)), std::min(gh - 1, int(p.y / cell))); };
+  for (size_t i = 0; i < glyphs.size(); ++i) {
+    const cv::Point q = cell_of(glyphs[i].c);
+    grid[size_t(q.y * gw + q.x)].push_back(int(i));
+  }
+  int along_rows = 0, along_cols = 0;
+  for (size_t i = 0; i < glyphs.size(); ++i) {
+    const Glyph& a = glyphs[i];
+    const cv::Point q = cell_of(a.c);
+    double best = 1e30;
+    int bj = -1;
+    for (int y = std::max(0, q.y - 1); y <= std::min(gh - 1, q.y + 1); ++y)
+      for (int x = std::max(0, q.x - 1); x <= std::min(gw - 1, q.x + 1); ++x)
+        for (const int j : grid[size_t(y * gw + x)]) {
+          if (j == int(i)) continue;
+          const cv::Point2f d = glyphs[size_t(j)].c - a.c;
+          const double d2 = d.dot(d);
+          if (d2 < best) best = d2, bj = j;
+        }
+    if (bj < 0) continue;
+    const Glyph& b = glyphs[size_t(bj)];
+    const int size = std::max({a.w, a.h, b.w, b.h});
+    if (std::sqrt(best) > 1.5 * size) continue;
+    const float dx = std::abs(a.c.x - b.c.x), dy = std::abs(a.c.y - b.c.y);
+    // (Of like size across the line: glyphs of a line share their height.)
+    if (dx > 2 * dy && std::max(a.h, b.h) < 1.5 * std::min(a.h, b.h)) ++along_rows;
+    if (dy > 2 * dx && std::max(a.w, b.w) < 1.5 * std::min(a.w, b.w)) ++along_cols;
+  }
+  if (along_cols < 20 || along_cols < 3 * along_rows) return 0;
+  // Which quarter: the largest words, read under either turn. Words: the glyphs joined down
+  // the columns across half a glyph of their own size; at least 2.5 times as long as wide and
+  // 8 px wide; the 24 widest (the largest type reads best).
+  cv::Mat1b words = cv::Mat1b::zeros(g.size());
+  for (const Glyph& gl : glyphs)
+    cv::rectangle(words, cv::Rect(int(gl.c.x - gl.w / 2.0), int(gl.c.y - gl.h / 2.0 - gl.w / 4.0), gl.w, gl.h + gl.w / 2), 255, cv::FILLED);
+  cv::Mat1i wl, ws;
+  cv::Mat wc;
+  const int nw = cv::connectedComponentsWithStats(words, wl, ws, wc, 8, CV_32S);
+  std::vector<cv::Rect> boxes;
+  for (int i = 1; i < nw; ++i) {
+    const cv::Rect r(ws(i, cv::CC_STAT_LEFT), ws(i, cv::CC_STAT_TOP), ws(i, cv::CC_STAT_WIDTH), ws(i, cv::CC_STAT_HEIGHT));
+    if (r.height >= 2.5 * r.width && r.width >= 8 * f) boxes.push_back(r);
+  }
+  std::sort(boxes.begin(), boxes.end(), [](const cv::Rect& a, const cv::Rect& b) {
+    return a.width != b.width ? a.width > b.width : (a.y != b.y ? a.y < b.y : a.x < b.x);
+  });
+  if (boxes.size() > 24) boxes.resize(24);
+  if (boxes.empty()) return 1;
+  // The words under either turn: turn 1 (clockwise) takes (x, y) to (H-1-y, x), turn 3 to
+  // (y, W-1-x). Tesseract's orientation detection on them turned clockwise says whether that
+  // stands them upright or upside down; where it cannot tell, the turn they read better
+  // under (the LSTM's mean confidence, letters and digits) is taken.
+  const int W = e.gray.cols, H = e.gray.rows;
+  cv::Mat1b turned[2];
+  std::vector<cv::Rect> in[2];
+  for (int t = 0; t < 2; ++t) {
+    cv::rotate(e.gray, turned[t], t == 0 ? cv::ROTATE_90_CLOCKWISE : cv::ROTATE_90_COUNTERCLOCKWISE);
+    for (const cv::Rect& r : boxes) {
+      // (Padded by a glyph along the word: its first and last glyphs may have joined a frame.)
+      const int pad = int(r.width / f);
+      const cv::Rect full = cv::Rect(int(r.x / f) - 2, int(r.y / f) - pad, int(r.width / f) + 4, int(r.height / f) + 2 * pad) & cv::Rect(0, 0, W, H);
+      in[t].push_back(t == 0 ? cv::Rect(H - full.y - full.height, full.x, full.height, full.width)
+                             : cv::Rect(full.y, W - full.x - full.width, full.height, full.width));
+    }
+  }
+  if (detail) *detail = {};
+  // (The detection sees the page of words afresh under the other turn: where it could not
+  // tell under one, it may under the other.)
+  for (int t = 0; t < 2; ++t) {
+    double osd_conf = 0;
+    const int upright = WordsUpright(turned[t], in[t], 40, &osd_conf);
+    if (detail) detail->osd_confidence = osd_conf;
+    if (upright) return (upright > 0) == (t == 0) ? 1 : 3;
+  }
+  if (!reader || !reader->Start()) return 1;
+  double mean[2] = {0, 0};
+  reader->SetWhitelist("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789");
+  for (int t = 0; t < 2; ++t) {
+    std::vector<float> conf;
+    reader->ReadLines(turned[t], in[t], 40, 0, 0, &conf);
+    for (const float c : conf) mean[t] += c / double(conf.size());
+  }
+  if (detail) detail->read_confidence = cv::Vec2d(mean[0], mean[1]);
+  return mean[1] > mean[0] ? 3 : 1;
+}
+
+void TurnSheet(int quarter_turns, SheetResult* sheet, Enhanced* e) {
+  const int k = ((quarter_turns % 4) + 4) % 4;
+  if (k == 0) return;
+  const int code = k == 1 ? cv::ROTATE_90_CLOCKWISE : k == 2 ? cv::ROTATE_180 : cv::ROTATE_90_COUNTERCLOCKWISE;
+  const double W = sheet->rectified.cols, H = sheet->rectified.rows;
+  // The old sheet's pixels from the turned sheet's.
+  const cv::Matx33d old_from_new = k == 1 ? cv::Matx33d(0, 1, 0, -1, 0, H - 1, 0, 0, 1)
+                                   : k == 2 ? cv::Matx33d(-1, 0, W - 1, 0, -1, H - 1, 0, 0, 1)
+                                            : cv::Matx33d(0, -1, W - 1, 1, 0, 0, 0, 0, 1);
+  sheet->photo_from_rectified = sheet->photo_from_rectified * old_from_new;
+  cv::Mat3b turned;
+  cv::rotate(sheet->rectified, turned, code);
+  sheet->rectified = turned;
+  if (sheet->corners.size() == 4) {
+    // TL TR BR BL: a clockwise turn makes the bottom-left corner the top-left.
+    std::vector<cv::Point2d> c(4);
+    for (int i = 0; i < 4; ++i) c[size_t(i)] = sheet->corners[size_t((i + 4 - k) % 4)];
+    sheet->corners = c;
+  }
+  if (k % 2) sheet->aspect = 1 / sheet->aspect;
+  // (left, top, right, bottom) likewise: clockwise, the bottom margin becomes the left.
+  const cv::Vec4i fr = sheet->frame_px;
+  for (int i = 0; i < 4; ++i) sheet->frame_px[i] = fr[(i + 4 - k) % 4];
+  for (cv::Mat* m : {static_cast<cv::Mat*>(&e->balanced), static_cast<cv::Mat*>(&e->hsv), static_cast<cv::Mat*>(&e->gray),
+                     static_cast<cv::Mat*>(&e->dark), static_cast<cv::Mat*>(&e->faint), static_cast<cv::Mat*>(&e->colour)})
+  {
+    cv::Mat t;
+    cv::rotate(*m, t, code);
+    *m = t;
+  }
 }
 
 }  // namespace indoorkit::plans

@@ -75,6 +75,23 @@ struct Enhanced {
 
 Enhanced Enhance(const cv::Mat3b& rectified, const ExtractOptions& opt);
 
+/// How UprightQuarterTurns decided a quarter turn.
+struct UprightDetail {
+  double osd_confidence = 0;  // Tesseract's orientation detection (0: it could not tell)
+  cv::Vec2d read_confidence = {-1, -1};  // else the words' mean read confidence, turns 1 and 3
+};
+
+/// Quarter turns clockwise (0, 1 or 3) that set the sheet's text along its rows: 0 where it
+/// runs along them already or too little text is found; where it runs down the columns (a
+/// photo or a scan taken sideways), the turn that stands the sheet's largest words upright
+/// (Tesseract's orientation detection, else the turn they read better under), 1 without a
+/// reader. A sheet upside down is left as it is.
+int UprightQuarterTurns(const Enhanced& e, TextLineReader* reader, UprightDetail* detail = nullptr);
+
+/// The rectified sheet and its enhancement turned by `quarter_turns` clockwise; the
+/// rectification (homography, corners, aspect, frame) follows.
+void TurnSheet(int quarter_turns, SheetResult* sheet, Enhanced* e);
+
 struct FloorPlanPx {
   cv::Mat1b walls;           // cleaned wall mask of the building
   cv::Mat1b bridges;         // the bridging strokes added

@@ -81,6 +81,32 @@ cv::Mat1b ScaledCrop(const cv::Mat1b& gray, const cv::Rect& box, double target_h
   return crop;
 }
 
+// The boxes of `gray`, each scaled as ScaledCrop does, stacked one per line on a white page
+// with a gap of 0.75 of the target height between them; `top`: each crop's top row on the
+// page (-1 where the box lies off the image), `rows`: its height.
+cv::Mat1b StackedPage(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes, double target_height_px, double sharpen,
+                      double deblur_sigma, std::vector<int>* top, std::vector<int>* rows) {
+  constexpr int kMargin = 12;
+  const int gap = int(std::lround(0.75 * target_height_px));
+  std::vector<cv::Mat1b> crops(boxes.size());
+  top->assign(boxes.size(), -1);
+  rows->assign(boxes.size(), 0);
+  int width = 0, height = kMargin;
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    crops[i] = ScaledCrop(gray, boxes[i], target_height_px, sharpen, deblur_sigma);
+    if (crops[i].empty()) continue;
+    (*top)[i] = height;
+    (*rows)[i] = crops[i].rows;
+    height += crops[i].rows + gap;
+    width = std::max(width, crops[i].cols);
+  }
+  if (width == 0) return {};
+  cv::Mat1b page(height - gap + kMargin, width + 2 * kMargin, uchar(255));
+  for (size_t i = 0; i < boxes.size(); ++i)
+    if ((*top)[i] >= 0) crops[i].copyTo(page(cv::Rect(kMargin, (*top)[i], crops[i].cols, crops[i].rows)));
+  return page;
+}
+
 // Tesseract's text of one line, its line breaks and tabs taken out.
 std::string WithoutLineBreaks(std::unique_ptr<char[]> text) {
   std::string t = text ? text.get() : "";
@@ -163,22 +189,9 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
   if (confidence) confidence->assign(boxes.size(), 0.0f);
   if (!started_ || boxes.empty()) return out;
   NoOpenMpTeam();
-  constexpr int kMargin = 12;
-  const int gap = int(std::lround(0.75 * target_height_px));
-  std::vector<cv::Mat1b> crops(boxes.size());
-  std::vector<int> top(boxes.size(), -1);
-  int width = 0, height = kMargin;
-  for (size_t i = 0; i < boxes.size(); ++i) {
-    crops[i] = ScaledCrop(gray, boxes[i], target_height_px, sharpen, deblur_sigma);
-    if (crops[i].empty()) continue;
-    top[i] = height;
-    height += crops[i].rows + gap;
-    width = std::max(width, crops[i].cols);
-  }
-  if (width == 0) return out;
-  cv::Mat1b page(height - gap + kMargin, width + 2 * kMargin, uchar(255));
-  for (size_t i = 0; i < boxes.size(); ++i)
-    if (top[i] >= 0) crops[i].copyTo(page(cv::Rect(kMargin, top[i], crops[i].cols, crops[i].rows)));
+  std::vector<int> top, rows;
+  const cv::Mat1b page = StackedPage(gray, boxes, target_height_px, sharpen, deblur_sigma, &top, &rows);
+  if (page.empty()) return out;
   api_->SetPageSegMode(tesseract::PSM_SINGLE_BLOCK);
   api_->SetImage(page.data, page.cols, page.rows, 1, int(page.step));
   api_->SetSourceResolution(300);
@@ -192,7 +205,7 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
         const int cy = (t + b) / 2;
         // The crop the line's middle lies in (a line between crops belongs to none).
         for (size_t i = 0; i < boxes.size(); ++i)
-          if (top[i] >= 0 && cy >= top[i] && cy < top[i] + crops[i].rows) {
+          if (top[i] >= 0 && cy >= top[i] && cy < top[i] + rows[i]) {
             out[i] += WithoutLineBreaks(std::unique_ptr<char[]>(it->GetUTF8Text(tesseract::RIL_TEXTLINE)));
             if (confidence) {
               const float c = it->Confidence(tesseract::RIL_TEXTLINE);
@@ -205,6 +218,31 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
   }
   api_->SetPageSegMode(tesseract::PSM_SINGLE_LINE);
   return out;
+}
+
+int WordsUpright(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes, double target_height_px, double* confidence) {
+  if (confidence) *confidence = 0;
+  std::vector<int> top, rows;
+  const cv::Mat1b page = StackedPage(gray, boxes, target_height_px, 0, 0, &top, &rows);
+  if (page.empty()) return 0;
+  NoOpenMpTeam();
+  tesseract::TessBaseAPI api;
+  {
+    const std::lock_guard<std::mutex> lock(StartMutex());
+    if (api.Init(nullptr, "osd", tesseract::OEM_TESSERACT_ONLY) != 0) return 0;
+  }
+  api.SetVariable("debug_file", "/dev/null");
+  api.SetPageSegMode(tesseract::PSM_OSD_ONLY);
+  api.SetImage(page.data, page.cols, page.rows, 1, int(page.step));
+  api.SetSourceResolution(300);
+  int deg = 0;
+  float conf = 0, script_conf = 0;
+  const char* script = nullptr;
+  const bool ok = api.DetectOrientationScript(&deg, &conf, &script, &script_conf);
+  api.End();
+  if (!ok) return 0;
+  if (confidence) *confidence = conf;
+  return deg == 0 ? 1 : deg == 180 ? -1 : 0;
 }
 
 }  // namespace indoorkit::plans

@@ -43,6 +43,13 @@ class TextLineReader {
   bool started_ = false, failed_ = false;
 };
 
+/// Whether the words in `boxes` of `gray` stand upright (+1) or upside down (-1), by
+/// Tesseract's orientation and script detection (its `osd` data, any script) on a page of
+/// them stacked one per line, each scaled to about `target_height_px` high; 0 where the
+/// detection is missing or finds them turned a quarter. `confidence`: the detection's.
+int WordsUpright(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes, double target_height_px,
+                 double* confidence = nullptr);
+
 class Beside;
 
 /// `given` when there is one, else a reader of its own made into `own`; its whitelist set to

@@ -2097,6 +2097,73 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
   }
 }
 
+TEST(PlanStages, ATurnedSheetKeepsItsRectification) {
+  // Each pixel of the turned sheet maps to the photo where the pixel it came from did.
+  plans::SheetResult s;
+  s.rectified.create(5, 7);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) s.rectified(y, x) = cv::Vec3b(uchar(x), uchar(y), 0);
+  s.photo_from_rectified = cv::Matx33d(2, 0.1, 30, -0.2, 1.5, 40, 1e-4, 2e-4, 1);
+  s.corners = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  s.aspect = 1.4;
+  s.frame_px = {1, 2, 3, 4};
+  for (const int k : {1, 2, 3}) {
+    plans::SheetResult t = s;
+    plans::Enhanced e;
+    plans::TurnSheet(k, &t, &e);
+    ASSERT_EQ(t.rectified.size(), k % 2 ? cv::Size(5, 7) : cv::Size(7, 5)) << k;
+    for (int y = 0; y < t.rectified.rows; ++y)
+      for (int x = 0; x < t.rectified.cols; ++x) {
+        const cv::Vec3b from = t.rectified(y, x);
+        const cv::Vec3d a = t.photo_from_rectified * cv::Vec3d(x, y, 1), b = s.photo_from_rectified * cv::Vec3d(from[0], from[1], 1);
+        EXPECT_NEAR(a[0] / a[2], b[0] / b[2], 1e-9) << k << " " << x << "," << y;
+        EXPECT_NEAR(a[1] / a[2], b[1] / b[2], 1e-9) << k << " " << x << "," << y;
+      }
+    EXPECT_NEAR(t.aspect, k % 2 ? 1 / 1.4 : 1.4, 1e-12);
+    // A clockwise turn: the bottom-left corner is the top-left, the bottom margin the left.
+    if (k == 1) {
+      EXPECT_EQ(t.corners[0], cv::Point2d(0, 1));
+      EXPECT_EQ(t.frame_px, cv::Vec4i(4, 1, 2, 3));
+    }
+  }
+}
+
+TEST(PlanPipeline, APhotoTakenSidewaysIsTurnedUpright) {
+  // A plan photographed with the camera turned a quarter (a portrait photo without its
+  // orientation tag, a scan fed sideways): the labels ran down the columns, were no words to
+  // the label stages and unread by Tesseract: seed 17 read none of its 14 room numbers either
+  // way (13 upright) and lost 2 of its 17 spaces one way. (The photo's own processing, the
+  // sheet found at 1000 px, differs turned: a space may come or go.)
+  samples::WorldOptions wo;
+  wo.seed = 17;
+  const samples::World w = samples::GenerateWorld(wo);
+  const OsmData osm = ReadOsmFromString(w.osm_xml, "n.osm");
+  PlanOptions opt;
+  opt.storey = w.plan_storey;
+  Report upright_report;
+  const PlanResult upright = RunPlanPipeline(w.photo_jpg, "photo.jpg", &osm, opt, &upright_report);
+  EXPECT_EQ(upright_report.Count(Code::kPlanSheetTurned), 0u);
+  const double upright_recall = ScoreAgainstItsStorey(w, upright).spaces.recall;
+  const cv::Mat3b photo = cv::imdecode(w.photo_jpg, cv::IMREAD_COLOR);
+  for (const auto& [code, way] : {std::pair{cv::ROTATE_90_CLOCKWISE, "anticlockwise"}, std::pair{cv::ROTATE_90_COUNTERCLOCKWISE, "clockwise"}}) {
+    cv::Mat3b sideways;
+    cv::rotate(photo, sideways, code);
+    std::vector<uint8_t> jpg;
+    cv::imencode(".jpg", sideways, jpg, {cv::IMWRITE_JPEG_QUALITY, 95});
+    Report report;
+    const PlanResult r = RunPlanPipeline(jpg, "sideways.jpg", &osm, opt, &report);
+    bool turned = false;
+    for (const auto& f : report.findings())
+      turned = turned || (f.code == Code::kPlanSheetTurned && f.message.find(std::string("quarter ") + way) != std::string::npos);
+    EXPECT_TRUE(turned) << way;
+    ASSERT_TRUE(r.georeferenced) << way;
+    const EvalResult e = ScoreAgainstItsStorey(w, r);
+    EXPECT_GT(e.spaces.recall, upright_recall - 0.15) << way;
+    EXPECT_GT(e.spaces.ref_accuracy, 0.6) << way;
+    EXPECT_LT(e.rotation_error_deg, 0.5) << way;
+  }
+}
+
 // Staircases whose door the bridging left open, run into the corridor: seed 15 (ru), a
 // sign over the stair room's corner beside its door and the you-are-here label across its
 // flights; seed 38 (fr), a sign over its door. Each is closed in its room (its sides the

@@ -97,6 +97,7 @@ enum class Code : int {
   kPlanExitsMoved = 1426,
   kPlanSheetFromLines = 1427,
   kPlanRegionFillsPicture = 1428,
+  kPlanSheetTurned = 1429,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,

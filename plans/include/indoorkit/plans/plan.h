@@ -30,6 +30,7 @@ struct SheetOptions {
   int rectified_long_side_px = 3000;
   double min_sheet_fraction = 0.08;  ///< of the photo's area, for a quadrilateral to count
   bool estimate_distortion = true;
+  bool turn_upright = true;          ///< a sheet whose text runs down its columns is turned a quarter
   void Check() const;
 };
 
