@@ -93,7 +93,7 @@ const CodeInfo kCodes[] = {
     {Code::kPlanExitsMoved, "PLAN_EXITS_MOVED", "an exit found in the part of its gap that an exit sign hung over the outer wall leaves showing was moved beneath the sign"},
     {Code::kPlanSheetFromLines, "PLAN_SHEET_FROM_LINES", "no closed outline round the sheet was found; its four sides were found as long straight edges, each ending in a corner, with darker background beyond"},
     {Code::kPlanRegionFillsPicture, "PLAN_REGION_FILLS_PICTURE", "the line drawing of most ink reaches the picture's edge and nothing clear of the edge compares with it (none does, or none scores a tenth of it: a table or a plant beside a floor plan drawn to the edge): the picture is taken as the plan itself, cropped close to its walls or a scan, the paper taken to run on beyond its edge"},
-    {Code::kPlanSheetTurned, "PLAN_SHEET_TURNED", "the sheet's text ran down its columns (a photo or scan taken sideways): the sheet was turned a quarter, the way its largest words read better, so that its text runs along the rows"},
+    {Code::kPlanSheetTurned, "PLAN_SHEET_TURNED", "the sheet's text ran down its columns (a photo or scan taken sideways): the sheet was turned a quarter, the way that stands its largest words upright"},
     {Code::kPlanCorridorsJoined, "PLAN_CORRIDORS_JOINED", "a bridge wider than a door with a corridor on either side was opened again: a corridor's mouth the bridging had taken for a gap in the other's wall"},
     {Code::kPlanSheetFrame, "PLAN_SHEET_FRAME", "the quadrilateral found was a frame round the sheet; the sheet inside it was cut out"},
     {Code::kPlanPanelsCut, "PLAN_PANELS_CUT", "thin-line panels (legend, instructions) closed into the plan region outside the building's shell were cut off it"},

@@ -128,6 +128,8 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   // Two Tesseract engines start beside the image stages (the scale bar's label, then the room
   // numbers, two engines side by side).
   plans::TextReaders readers(2, "0123456789");
+  // And the orientation detection, started (~150 ms) only for a sheet taken sideways.
+  plans::OrientationDetector osd;
   const cv::Mat3b photo = plans::DecodePhoto(bytes, name);
   lap("decode");
   plans::SheetResult sheet = plans::FindAndRectifySheet(photo, opt.sheet, rep);
@@ -136,7 +138,7 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   lap("enhance");
   if (opt.sheet.turn_upright) {
     plans::UprightDetail how;
-    const int turns = plans::UprightQuarterTurns(en, readers.Get(0), &how);
+    const int turns = plans::UprightQuarterTurns(en, &osd, &readers, &how);
     if (turns) {
       plans::TurnSheet(turns, &sheet, &en);
       const cv::Vec2d& rc = how.read_confidence;

@@ -693,7 +693,7 @@ struct Glyph {
 };
 }  // namespace
 
-int UprightQuarterTurns(const Enhanced& e, TextLineReader* reader, UprightDetail* detail) {
+int UprightQuarterTurns(const Enhanced& e, OrientationDetector* osd, TextReaders* readers, UprightDetail* detail) {
   // Text runs along its lines: a glyph's nearest glyph of like size lies beside it along the
   // line, not above it (letters stand closer than lines). Counted on a copy of 1600 px long
   // side at most (the generated labels' glyphs keep 4 px and more), dark ink at two thirds
@@ -754,17 +754,23 @@ int UprightQuarterTurns(const Enhanced& e, TextLineReader* reader, UprightDetail
     if (dx > 2 * dy && std::max(a.h, b.h) < 1.5 * std::min(a.h, b.h)) ++along_rows;
     if (dy > 2 * dx && std::max(a.w, b.w) < 1.5 * std::min(a.w, b.w)) ++along_cols;
   }
+  // (Upside down, the text runs along the rows as well: Tesseract's orientation detection
+  // told it from upright on 10 of 12 sheets turned over, and found 10 of 300 generated
+  // upright sheets upside down, as sure of them as of the true ones: a wrong half turn costs
+  // every room number, seed 21 all its spaces. Sheets along the rows are left as they are.)
   if (along_cols < 20 || along_cols < 3 * along_rows) return 0;
-  // Which quarter: the largest words, read under either turn. Words: the glyphs joined down
-  // the columns across half a glyph of their own size; at least 2.5 times as long as wide and
-  // 8 px wide; the 24 widest (the largest type reads best).
+  // The largest words. Words: the glyphs joined down the columns across half a glyph of
+  // their own size (the glyph's width, across the line); at least 2.5 times as long as wide
+  // and 8 px wide; the 24 widest (the largest type reads best), in the sheet's pixels,
+  // padded by a glyph along the word (its first and last glyphs may have joined a frame).
   cv::Mat1b words = cv::Mat1b::zeros(g.size());
   for (const Glyph& gl : glyphs)
-    cv::rectangle(words, cv::Rect(int(gl.c.x - gl.w / 2.0), int(gl.c.y - gl.h / 2.0 - gl.w / 4.0), gl.w, gl.h + gl.w / 2), 255, cv::FILLED);
+    cv::rectangle(words, cv::Rect(int(gl.c.x - gl.w / 2.0), int(gl.c.y - gl.h / 2.0 - gl.w / 4.0), gl.w, int(gl.h + gl.w / 2.0)),
+                  255, cv::FILLED);
   cv::Mat1i wl, ws;
   cv::Mat wc;
   const int nw = cv::connectedComponentsWithStats(words, wl, ws, wc, 8, CV_32S);
-  std::vector<cv::Rect> boxes;
+  std::vector<cv::Rect> boxes;  // at the working scale
   for (int i = 1; i < nw; ++i) {
     const cv::Rect r(ws(i, cv::CC_STAT_LEFT), ws(i, cv::CC_STAT_TOP), ws(i, cv::CC_STAT_WIDTH), ws(i, cv::CC_STAT_HEIGHT));
     if (r.height >= 2.5 * r.width && r.width >= 8 * f) boxes.push_back(r);
@@ -774,38 +780,42 @@ int UprightQuarterTurns(const Enhanced& e, TextLineReader* reader, UprightDetail
   });
   if (boxes.size() > 24) boxes.resize(24);
   if (boxes.empty()) return 1;
-  // The words under either turn: turn 1 (clockwise) takes (x, y) to (H-1-y, x), turn 3 to
-  // (y, W-1-x). Tesseract's orientation detection on them turned clockwise says whether that
-  // stands them upright or upside down; where it cannot tell, the turn they read better
-  // under (the LSTM's mean confidence, letters and digits) is taken.
   const int W = e.gray.cols, H = e.gray.rows;
-  cv::Mat1b turned[2];
-  std::vector<cv::Rect> in[2];
-  for (int t = 0; t < 2; ++t) {
-    cv::rotate(e.gray, turned[t], t == 0 ? cv::ROTATE_90_CLOCKWISE : cv::ROTATE_90_COUNTERCLOCKWISE);
-    for (const cv::Rect& r : boxes) {
-      // (Padded by a glyph along the word: its first and last glyphs may have joined a frame.)
-      const int pad = int(r.width / f);
-      const cv::Rect full = cv::Rect(int(r.x / f) - 2, int(r.y / f) - pad, int(r.width / f) + 4, int(r.height / f) + 2 * pad) & cv::Rect(0, 0, W, H);
-      in[t].push_back(t == 0 ? cv::Rect(H - full.y - full.height, full.x, full.height, full.width)
-                             : cv::Rect(full.y, W - full.x - full.width, full.height, full.width));
-    }
+  std::vector<cv::Rect> full;
+  for (const cv::Rect& r : boxes) {
+    const int pad = int(r.width / f);
+    full.push_back(cv::Rect(int(r.x / f) - 2, int(r.y / f) - pad, int(r.width / f) + 4, int(r.height / f) + 2 * pad) & cv::Rect(0, 0, W, H));
   }
+  // The sheet and its words a quarter turned: clockwise (x, y) goes to (H-1-y, x),
+  // anticlockwise to (y, W-1-x).
+  auto turned = [&](bool clockwise, cv::Mat1b* img, std::vector<cv::Rect>* in) {
+    cv::rotate(e.gray, *img, clockwise ? cv::ROTATE_90_CLOCKWISE : cv::ROTATE_90_COUNTERCLOCKWISE);
+    in->clear();
+    for (const cv::Rect& b : full)
+      in->push_back(clockwise ? cv::Rect(H - b.y - b.height, b.x, b.height, b.width) : cv::Rect(b.y, W - b.x - b.width, b.height, b.width));
+  };
   if (detail) *detail = {};
-  // (The detection sees the page of words afresh under the other turn: where it could not
-  // tell under one, it may under the other.)
+  // Which quarter: Tesseract's orientation detection on the words turned clockwise says
+  // whether that stands them upright or upside down (tried again on them turned the other
+  // way, which it sees afresh); where it cannot tell, the turn they read better under (the
+  // LSTM's mean confidence, letters and digits) is taken.
+  cv::Mat1b img[2];
+  std::vector<cv::Rect> in[2];
+  turned(true, &img[0], &in[0]);
+  turned(false, &img[1], &in[1]);
   for (int t = 0; t < 2; ++t) {
     double osd_conf = 0;
-    const int upright = WordsUpright(turned[t], in[t], 40, &osd_conf);
+    const int upright = osd ? osd->WordsUpright(img[t], in[t], 40, &osd_conf) : 0;
     if (detail) detail->osd_confidence = osd_conf;
     if (upright) return (upright > 0) == (t == 0) ? 1 : 3;
   }
-  if (!reader || !reader->Start()) return 1;
+  TextLineReader* reader = readers ? readers->Get(0) : nullptr;
+  if (!reader) return 1;
   double mean[2] = {0, 0};
   reader->SetWhitelist("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789");
   for (int t = 0; t < 2; ++t) {
     std::vector<float> conf;
-    reader->ReadLines(turned[t], in[t], 40, 0, 0, &conf);
+    reader->ReadLines(img[t], in[t], 40, 0, 0, &conf);
     for (const float c : conf) mean[t] += c / double(conf.size());
   }
   if (detail) detail->read_confidence = cv::Vec2d(mean[0], mean[1]);

@@ -18,6 +18,8 @@
 namespace indoorkit::plans {
 
 class TextLineReader;
+class OrientationDetector;
+class TextReaders;
 
 /// A task run on a second thread beside the caller's own work (the stages use both cores).
 /// Join() waits for it and rethrows what it threw; the destructor waits too, so an exception
@@ -84,9 +86,9 @@ struct UprightDetail {
 /// Quarter turns clockwise (0, 1 or 3) that set the sheet's text along its rows: 0 where it
 /// runs along them already or too little text is found; where it runs down the columns (a
 /// photo or a scan taken sideways), the turn that stands the sheet's largest words upright
-/// (Tesseract's orientation detection, else the turn they read better under), 1 without a
-/// reader. A sheet upside down is left as it is.
-int UprightQuarterTurns(const Enhanced& e, TextLineReader* reader, UprightDetail* detail = nullptr);
+/// (Tesseract's orientation detection, else the turn they read better under, with
+/// `readers`' first engine; 1 without either). A sheet upside down is left as it is.
+int UprightQuarterTurns(const Enhanced& e, OrientationDetector* osd, TextReaders* readers, UprightDetail* detail = nullptr);
 
 /// The rectified sheet and its enhancement turned by `quarter_turns` clockwise; the
 /// rectification (homography, corners, aspect, frame) follows.

@@ -220,27 +220,40 @@ std::vector<std::string> TextLineReader::ReadLines(const cv::Mat1b& gray, const 
   return out;
 }
 
-int WordsUpright(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes, double target_height_px, double* confidence) {
+OrientationDetector::OrientationDetector() = default;
+
+OrientationDetector::~OrientationDetector() {
+  if (started_) api_->End();
+}
+
+bool OrientationDetector::Start() {
+  if (started_ || failed_) return started_;
+  const std::lock_guard<std::mutex> lock(StartMutex());
+  api_ = std::make_unique<tesseract::TessBaseAPI>();
+  if (api_->Init(nullptr, "osd", tesseract::OEM_TESSERACT_ONLY) != 0) {
+    failed_ = true;
+    return false;
+  }
+  api_->SetVariable("debug_file", "/dev/null");
+  api_->SetPageSegMode(tesseract::PSM_OSD_ONLY);
+  started_ = true;
+  return true;
+}
+
+int OrientationDetector::WordsUpright(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes, double target_height_px,
+                                      double* confidence) {
   if (confidence) *confidence = 0;
+  if (!Start()) return 0;
   std::vector<int> top, rows;
   const cv::Mat1b page = StackedPage(gray, boxes, target_height_px, 0, 0, &top, &rows);
   if (page.empty()) return 0;
   NoOpenMpTeam();
-  tesseract::TessBaseAPI api;
-  {
-    const std::lock_guard<std::mutex> lock(StartMutex());
-    if (api.Init(nullptr, "osd", tesseract::OEM_TESSERACT_ONLY) != 0) return 0;
-  }
-  api.SetVariable("debug_file", "/dev/null");
-  api.SetPageSegMode(tesseract::PSM_OSD_ONLY);
-  api.SetImage(page.data, page.cols, page.rows, 1, int(page.step));
-  api.SetSourceResolution(300);
+  api_->SetImage(page.data, page.cols, page.rows, 1, int(page.step));
+  api_->SetSourceResolution(300);
   int deg = 0;
   float conf = 0, script_conf = 0;
   const char* script = nullptr;
-  const bool ok = api.DetectOrientationScript(&deg, &conf, &script, &script_conf);
-  api.End();
-  if (!ok) return 0;
+  if (!api_->DetectOrientationScript(&deg, &conf, &script, &script_conf)) return 0;
   if (confidence) *confidence = conf;
   return deg == 0 ? 1 : deg == 180 ? -1 : 0;
 }

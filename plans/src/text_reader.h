@@ -43,12 +43,24 @@ class TextLineReader {
   bool started_ = false, failed_ = false;
 };
 
-/// Whether the words in `boxes` of `gray` stand upright (+1) or upside down (-1), by
-/// Tesseract's orientation and script detection (its `osd` data, any script) on a page of
-/// them stacked one per line, each scaled to about `target_height_px` high; 0 where the
-/// detection is missing or finds them turned a quarter. `confidence`: the detection's.
-int WordsUpright(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes, double target_height_px,
-                 double* confidence = nullptr);
+/// Tesseract's orientation and script detection (its `osd` data, any script), loaded (~150
+/// ms) on first use; one thread at a time.
+class OrientationDetector {
+ public:
+  OrientationDetector();
+  ~OrientationDetector();
+  /// False if Tesseract or its `osd` data is missing.
+  bool Start();
+  /// Whether the words in `boxes` of `gray` stand upright (+1) or upside down (-1), on a page
+  /// of them stacked one per line, each scaled to about `target_height_px` high; 0 where the
+  /// detection is missing, cannot tell or finds them turned a quarter. `confidence`: its.
+  int WordsUpright(const cv::Mat1b& gray, const std::vector<cv::Rect>& boxes, double target_height_px,
+                   double* confidence = nullptr);
+
+ private:
+  std::unique_ptr<tesseract::TessBaseAPI> api_;
+  bool started_ = false, failed_ = false;
+};
 
 class Beside;
 

@@ -2145,7 +2145,8 @@ TEST(PlanPipeline, APhotoTakenSidewaysIsTurnedUpright) {
   EXPECT_EQ(upright_report.Count(Code::kPlanSheetTurned), 0u);
   const double upright_recall = ScoreAgainstItsStorey(w, upright).spaces.recall;
   const cv::Mat3b photo = cv::imdecode(w.photo_jpg, cv::IMREAD_COLOR);
-  for (const auto& [code, way] : {std::pair{cv::ROTATE_90_CLOCKWISE, "anticlockwise"}, std::pair{cv::ROTATE_90_COUNTERCLOCKWISE, "clockwise"}}) {
+  for (const auto& [code, way] : {std::pair{cv::ROTATE_90_CLOCKWISE, "quarter anticlockwise"},
+                                  std::pair{cv::ROTATE_90_COUNTERCLOCKWISE, "quarter clockwise"}}) {
     cv::Mat3b sideways;
     cv::rotate(photo, sideways, code);
     std::vector<uint8_t> jpg;
@@ -2154,7 +2155,7 @@ TEST(PlanPipeline, APhotoTakenSidewaysIsTurnedUpright) {
     const PlanResult r = RunPlanPipeline(jpg, "sideways.jpg", &osm, opt, &report);
     bool turned = false;
     for (const auto& f : report.findings())
-      turned = turned || (f.code == Code::kPlanSheetTurned && f.message.find(std::string("quarter ") + way) != std::string::npos);
+      turned = turned || (f.code == Code::kPlanSheetTurned && f.message.find(way) != std::string::npos);
     EXPECT_TRUE(turned) << way;
     ASSERT_TRUE(r.georeferenced) << way;
     const EvalResult e = ScoreAgainstItsStorey(w, r);

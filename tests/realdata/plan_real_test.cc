@@ -136,12 +136,13 @@ TEST(PlanRealData, PanelsBelowTheRenderedPlanAreNoSpaces) {
 TEST(PlanRealData, TheRealPlansTurnedSidewaysAreTurnedBack) {
   // Both renders turned a quarter either way: their text (Russian; the title, the panels, the
   // legend) runs down the columns, and the sheet is turned back the way that stands it
-  // upright; upright, neither is turned.
+  // upright; upright or turned over, neither is turned.
   for (const char* f : {"simple_capture.jpg", "plan-evakuacii-pri-pozhare.jpg"}) {
     const std::string path = test::SharedPath(std::string("data/plans/ermakovss/") + f);
     const cv::Mat3b photo = plans::DecodePhoto(Bytes(path), path);
-    for (const auto& [code, way] : {std::pair{-1, ""}, std::pair{int(cv::ROTATE_90_CLOCKWISE), "anticlockwise"},
-                                    std::pair{int(cv::ROTATE_90_COUNTERCLOCKWISE), "clockwise"}}) {
+    for (const auto& [code, way] : {std::pair{-1, ""}, std::pair{int(cv::ROTATE_90_CLOCKWISE), "quarter anticlockwise "},
+                                    std::pair{int(cv::ROTATE_90_COUNTERCLOCKWISE), "quarter clockwise "},
+                                    std::pair{int(cv::ROTATE_180), ""}}) {
       cv::Mat3b turned = photo;
       if (code >= 0) cv::rotate(photo, turned, code);
       std::vector<uint8_t> png;
@@ -151,8 +152,8 @@ TEST(PlanRealData, TheRealPlansTurnedSidewaysAreTurnedBack) {
       std::string found = "not turned";
       for (const auto& fi : report.findings())
         if (fi.code == Code::kPlanSheetTurned) found = fi.message;
-      if (code < 0) EXPECT_EQ(found, "not turned") << f;
-      else EXPECT_NE(found.find(std::string("quarter ") + way + " "), std::string::npos) << f << ": " << found;
+      if (!*way) EXPECT_EQ(found, "not turned") << f << " " << code;
+      else EXPECT_NE(found.find(way), std::string::npos) << f << ": " << found;
     }
   }
 }
