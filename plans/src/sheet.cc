@@ -694,6 +694,7 @@ struct Glyph {
 }  // namespace
 
 int UprightQuarterTurns(const Enhanced& e, OrientationDetector* osd, TextReaders* readers, UprightDetail* detail) {
+  if (detail) *detail = {};
   // Text runs along its lines: a glyph's nearest glyph of like size lies beside it along the
   // line, not above it (letters stand closer than lines). Counted on a copy of 1600 px long
   // side at most (the generated labels' glyphs keep 4 px and more), dark ink at two thirds
@@ -794,7 +795,6 @@ int UprightQuarterTurns(const Enhanced& e, OrientationDetector* osd, TextReaders
     for (const cv::Rect& b : full)
       in->push_back(clockwise ? cv::Rect(H - b.y - b.height, b.x, b.height, b.width) : cv::Rect(b.y, W - b.x - b.width, b.height, b.width));
   };
-  if (detail) *detail = {};
   // Which quarter: Tesseract's orientation detection on the words turned clockwise says
   // whether that stands them upright or upside down (tried again on them turned the other
   // way, which it sees afresh); where it cannot tell, the turn they read better under (the
