@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "indoorkit/navmodel/error.h"
 #include "stages.h"
@@ -832,9 +833,16 @@ void TurnSheet(int quarter_turns, SheetResult* sheet, Enhanced* e) {
                                    : k == 2 ? cv::Matx33d(-1, 0, W - 1, 0, -1, H - 1, 0, 0, 1)
                                             : cv::Matx33d(0, -1, W - 1, 1, 0, 0, 0, 0, 1);
   sheet->photo_from_rectified = sheet->photo_from_rectified * old_from_new;
-  cv::Mat3b turned;
-  cv::rotate(sheet->rectified, turned, code);
-  sheet->rectified = turned;
+  // (cv::rotate cannot work in place.)
+  auto turn = [code](auto& m) {
+    std::decay_t<decltype(m)> t;
+    cv::rotate(m, t, code);
+    m = t;
+  };
+  turn(sheet->rectified);
+  for (cv::Mat1b* m : {&e->gray, &e->dark, &e->faint, &e->colour}) turn(*m);
+  turn(e->balanced);
+  turn(e->hsv);
   if (sheet->corners.size() == 4) {
     // TL TR BR BL: a clockwise turn makes the bottom-left corner the top-left.
     std::vector<cv::Point2d> c(4);
@@ -845,13 +853,6 @@ void TurnSheet(int quarter_turns, SheetResult* sheet, Enhanced* e) {
   // (left, top, right, bottom) likewise: clockwise, the bottom margin becomes the left.
   const cv::Vec4i fr = sheet->frame_px;
   for (int i = 0; i < 4; ++i) sheet->frame_px[i] = fr[(i + 4 - k) % 4];
-  for (cv::Mat* m : {static_cast<cv::Mat*>(&e->balanced), static_cast<cv::Mat*>(&e->hsv), static_cast<cv::Mat*>(&e->gray),
-                     static_cast<cv::Mat*>(&e->dark), static_cast<cv::Mat*>(&e->faint), static_cast<cv::Mat*>(&e->colour)})
-  {
-    cv::Mat t;
-    cv::rotate(*m, t, code);
-    *m = t;
-  }
 }
 
 }  // namespace indoorkit::plans
