@@ -141,14 +141,16 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
     const int turns = plans::UprightQuarterTurns(en, &osd, &readers, &how);
     if (turns) {
       plans::TurnSheet(turns, &sheet, &en);
-      const cv::Vec2d& rc = how.read_confidence;
+      const cv::Vec2d& rc = how.read_confidence;  // (turn 1, turn 3)
+      const int so = turns == 1 ? 0 : 1;
+      std::string why = "no words to tell the way: clockwise";
+      if (how.osd_confidence > 0)
+        why = "its largest words stand upright so, orientation confidence " + FormatFixed(how.osd_confidence, 1);
+      else if (rc[0] >= 0)
+        why = "its largest words read with confidence " + FormatFixed(rc[so], 0) + " so, " + FormatFixed(rc[1 - so], 0) + " the other way";
       rep->Add(Code::kPlanSheetTurned, Severity::kInfo, "sheet", "",
                std::string("the sheet's text ran down its columns: the sheet is turned a quarter ") +
-                   (turns == 1 ? "clockwise" : "anticlockwise") +
-                   (how.osd_confidence > 0 ? " (its largest words stand upright so, orientation confidence " + FormatFixed(how.osd_confidence, 1) + ")"
-                    : rc[0] >= 0 ? " (its largest words read with confidence " + FormatFixed(turns == 1 ? rc[0] : rc[1], 0) + " so, " +
-                                       FormatFixed(turns == 1 ? rc[1] : rc[0], 0) + " the other way)"
-                                 : std::string(" (no words to tell the way: clockwise)")));
+                   (turns == 1 ? "clockwise" : "anticlockwise") + " (" + why + ")");
     }
     lap("upright");
   }

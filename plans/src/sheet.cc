@@ -807,8 +807,10 @@ int UprightQuarterTurns(const Enhanced& e, OrientationDetector* osd, TextReaders
   for (int t = 0; t < 2; ++t) {
     double osd_conf = 0;
     const int upright = osd ? osd->WordsUpright(img[t], in[t], 40, &osd_conf) : 0;
-    if (detail) detail->osd_confidence = osd_conf;
-    if (upright) return (upright > 0) == (t == 0) ? 1 : 3;
+    if (upright) {
+      if (detail) detail->osd_confidence = osd_conf;
+      return (upright > 0) == (t == 0) ? 1 : 3;
+    }
   }
   TextLineReader* reader = readers ? readers->Get(0) : nullptr;
   if (!reader) return 1;

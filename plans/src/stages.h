@@ -79,7 +79,7 @@ Enhanced Enhance(const cv::Mat3b& rectified, const ExtractOptions& opt);
 
 /// How UprightQuarterTurns decided a quarter turn.
 struct UprightDetail {
-  double osd_confidence = 0;  // Tesseract's orientation detection (0: it could not tell)
+  double osd_confidence = 0;  // Tesseract's orientation detection, where it decided (else 0)
   cv::Vec2d read_confidence = {-1, -1};  // else the words' mean read confidence, turns 1 and 3
 };
 
