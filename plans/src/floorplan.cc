@@ -4,6 +4,7 @@
 #include <opencv2/ximgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -139,6 +140,54 @@ cv::Mat1b Hairlines(const cv::Mat1b& gray, double dip) {
 }
 }  // namespace
 
+namespace {
+// The pieces of `colour` drawn as the picture's line work (see Enhance): sparse (under 0.35 of
+// their box), reaching across a tenth of the picture's long side, clear of its edge and not
+// round 95 % of it, of a hue class (red, yellow, green, blue: the piece's most common) whose
+// such pieces outweigh the neutral ink (`dark` outside `colour`).
+cv::Mat1b LineWorkInColour(const cv::Mat1b& colour, const cv::Mat1b& hue, const cv::Mat1b& dark) {
+  cv::Mat1b out = cv::Mat1b::zeros(colour.size());
+  const double neutral = cv::countNonZero(dark & ~colour);
+  const int reach = std::max(colour.cols, colour.rows) / 10;
+  cv::Mat1i lab, st;
+  cv::Mat1d centroids;
+  const int n = cv::connectedComponentsWithStats(colour, lab, st, centroids, 8, CV_32S);
+  std::vector<std::array<int, 4>> votes(size_t(n), std::array<int, 4>{});
+  for (int y = 0; y < lab.rows; ++y)
+    for (int x = 0; x < lab.cols; ++x) {
+      const int l = lab(y, x);
+      if (!l) continue;
+      const int h = hue(y, x);
+      const int c = (h < kRedHueEnd || h >= kRedHueStart) ? 0 : h < kGreenHueStart ? 1 : h < kGreenHueEnd ? 2 : 3;
+      ++votes[size_t(l)][size_t(c)];
+    }
+  std::vector<int> line_class(size_t(n), -1);  // the hue class of a piece of line work, else -1
+  std::array<double, 4> line_work{};
+  for (int l = 1; l < n; ++l) {
+    const int x = st(l, cv::CC_STAT_LEFT), y = st(l, cv::CC_STAT_TOP);
+    const int w = st(l, cv::CC_STAT_WIDTH), h = st(l, cv::CC_STAT_HEIGHT), a = st(l, cv::CC_STAT_AREA);
+    const bool at_edge = x == 0 || y == 0 || x + w == colour.cols || y + h == colour.rows;
+    const bool round_all = w >= 0.95 * colour.cols && h >= 0.95 * colour.rows;  // a frame, a backdrop
+    if (at_edge || round_all || a >= 0.35 * double(w) * h || std::max(w, h) < reach) continue;
+    const auto& v = votes[size_t(l)];
+    line_class[size_t(l)] = int(std::max_element(v.begin(), v.end()) - v.begin());
+    line_work[size_t(line_class[size_t(l)])] += a;
+  }
+  std::vector<uchar> take(size_t(n), 0);
+  bool any = false;
+  for (int l = 1; l < n; ++l) {
+    const int c = line_class[size_t(l)];
+    take[size_t(l)] = c >= 0 && line_work[size_t(c)] > neutral;
+    any = any || take[size_t(l)];
+  }
+  if (!any) return out;
+  for (int y = 0; y < lab.rows; ++y)
+    for (int x = 0; x < lab.cols; ++x)
+      if (take[size_t(lab(y, x))]) out(y, x) = 255;
+  return out;
+}
+}  // namespace
+
 Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   opt.Check();
   Enhanced e;
@@ -183,6 +232,16 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   cv::split(e.hsv, hch);
   e.colour = (hch[1] > opt.colour_saturation_min * 255) & (hch[2] > 70);
   cv::morphologyEx(e.colour, e.colour, cv::MORPH_OPEN, cv::Mat());
+  // A drawing may draw its walls in a colour (a floor plan in dark red or brown): a hue whose
+  // line work - sparse pieces reaching across a tenth of the picture - outweighs all neutral
+  // ink is the drawing's ink, not a signal colour. Signs, bars and filled insets are solid;
+  // escape-route lines and panels' frames are thin beside the walls (generated sheets, seeds
+  // 1-300: 0.42 of the neutral ink at most; deepfloorplan's 45719584, walls in dark red, 2.2).
+  // A coloured board, frame or wall round the sheet (reaching the picture's edge, or round
+  // all of it) is no line work: taken for ink, it had six generated plans lose every space.
+  const cv::Mat1b drawn_in_colour = LineWorkInColour(e.colour, hch[0], g < opt.dark_threshold * 255);
+  e.colour &= ~drawn_in_colour;
+  e.drawn_in_colour_px = cv::countNonZero(drawn_in_colour);
   const cv::Mat1b colour_core = e.colour.clone();
   cv::dilate(e.colour, e.colour, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
   // The blurred rim of a symbol is dark but still tinted; a wall the symbol touches (an
@@ -214,7 +273,7 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
       lines |= r & ~wide;
     }
   }
-  const cv::Mat1b strong = (e.gray < opt.dark_threshold * 255) | (blackhat > 40);
+  const cv::Mat1b strong = (e.gray < opt.dark_threshold * 255) | (blackhat > 40) | drawn_in_colour;
   e.dark = (strong | lines) & ~colour_core & ~rim;
   cv::morphologyEx(e.dark, e.dark, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   e.dark &= ~colour_core & ~rim;

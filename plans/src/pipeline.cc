@@ -136,6 +136,10 @@ PlanResult RunPlanPipeline(const std::vector<uint8_t>& bytes, const std::string&
   lap("sheet");
   plans::Enhanced en = plans::Enhance(sheet.rectified, opt.extract);
   lap("enhance");
+  if (en.drawn_in_colour_px > 0)
+    rep->Add(Code::kPlanDrawnInColour, Severity::kInfo, "enhance", "",
+             "the drawing's lines are in a colour: " + std::to_string(en.drawn_in_colour_px) +
+                 " px of its line work taken as ink, not as signs or routes");
   if (opt.sheet.turn_upright) {
     plans::UprightDetail how;
     const int turns = plans::UprightQuarterTurns(en, &osd, &readers, &how);

@@ -73,6 +73,7 @@ struct Enhanced {
   cv::Mat1b dark;      // ink (not signal colour)
   cv::Mat1b faint;     // the part of it that is only a faint line (a hairline, a door drawn faintly)
   cv::Mat1b colour;    // signal colours (green, red, blue, yellow)
+  int drawn_in_colour_px = 0;  // line work of a colour taken as ink (walls drawn in a colour)
 };
 
 Enhanced Enhance(const cv::Mat3b& rectified, const ExtractOptions& opt);

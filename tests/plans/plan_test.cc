@@ -1164,6 +1164,41 @@ std::pair<int, int> ExitsAndThoseAt(const plans::FloorPlanPx& fp, const cv::Poin
   return {exits, here};
 }
 
+TEST(PlanStages, WallsDrawnInDarkRedAreInkNotASignalColour) {
+  // A floor plan drawn in dark red (as estate agents' plans are: V 150, S 250) at 40 px/m:
+  // four rooms off a corridor, their walls broken by door gaps, a fire sign in signal red and a
+  // green route line. The walls' line work outweighs all neutral ink (a few labels): it is the
+  // drawing's ink. The sign and the route stay signal colours.
+  cv::Mat3b img(700, 1200, cv::Vec3b(245, 245, 245));
+  const cv::Scalar wall(20, 15, 150), k(30, 30, 30);
+  cv::rectangle(img, cv::Rect(100, 100, 1000, 500), wall, 12);
+  cv::line(img, cv::Point(100, 300), cv::Point(1100, 300), wall, 6);
+  cv::line(img, cv::Point(100, 400), cv::Point(1100, 400), wall, 6);
+  for (int x : {350, 600, 850}) {
+    cv::line(img, cv::Point(x, 100), cv::Point(x, 300), wall, 6);
+    cv::line(img, cv::Point(x, 400), cv::Point(x, 600), wall, 6);
+  }
+  for (int x : {200, 450, 700, 950}) {  // door gaps into the corridor
+    img(cv::Rect(x, 296, 40, 8)).setTo(cv::Vec3b(245, 245, 245));
+    img(cv::Rect(x, 396, 40, 8)).setTo(cv::Vec3b(245, 245, 245));
+  }
+  cv::putText(img, "101", cv::Point(200, 220), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2);
+  cv::putText(img, "102", cv::Point(700, 500), cv::FONT_HERSHEY_SIMPLEX, 0.8, k, 2);
+  cv::rectangle(img, cv::Rect(520, 150, 32, 32), kSignRed, cv::FILLED);        // the sign
+  cv::rectangle(img, cv::Rect(150, 345, 900, 8), cv::Scalar(60, 160, 30), cv::FILLED);  // the route
+  ExtractOptions opt;
+  const plans::Enhanced en = plans::Enhance(img, opt);
+  EXPECT_GT(en.drawn_in_colour_px, 0);
+  EXPECT_EQ(en.dark(200, 106), 255) << "the outer wall is ink";
+  EXPECT_EQ(en.dark(200, 350), 255) << "a partition is ink";
+  EXPECT_EQ(en.colour(200, 106), 0);
+  EXPECT_EQ(en.colour(166, 536), 255) << "the sign is a signal colour still";
+  EXPECT_EQ(en.colour(349, 600), 255) << "so is the route";
+  Report r;
+  const plans::FloorPlanPx fp = plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), 40.0, opt, &r);
+  EXPECT_EQ(fp.spaces.size(), 9u) << "eight rooms and the corridor";
+}
+
 TEST(PlanStages, ASignHidingACornerClosesTheDoorBesideIt) {
   // 40 px/m. A room in the lower left corner of an L-shaped corridor; its door is in its top
   // wall right beside the corner, and a sign hangs over the corner: the top wall ends at the

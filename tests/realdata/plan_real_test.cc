@@ -182,5 +182,25 @@ TEST(PlanRealData, FloorPlanRastersDrawnToTheirEdgeAreTheirPlans) {
   }
 }
 
+TEST(PlanRealData, AFloorPlanWithItsWallsInDarkRedHasWalls) {
+  // deepfloorplan_demo 45719584 draws its walls in dark red (V 144, S 250): taken for a signal
+  // colour they were no ink, and no space was found. Its line work outweighs the neutral ink
+  // (2.2 times): it is the drawing's ink. (Its scale, estimated from the thickest ink - a
+  // table drawn solid - is a third of the true one; the rooms merge where doors are wider
+  // than that scale's doors.) The real evacuation plans' green and red are signal colours.
+  const std::string path = test::SharedPath("data/floorplans/deepfloorplan_demo/45719584.jpg");
+  Report report;
+  const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
+  EXPECT_EQ(report.Count(Code::kPlanDrawnInColour), 1u);
+  ASSERT_EQ(r.building.storeys.size(), 1u);
+  EXPECT_GE(r.building.storeys[0].spaces.size(), 3u);
+  for (const char* plan : {"simple_capture.jpg", "simple_capture_project.jpg", "plan-evakuacii-pri-pozhare.jpg"}) {
+    const std::string p = test::SharedPath(std::string("data/plans/ermakovss/") + plan);
+    Report rep;
+    RunPlanPipeline(Bytes(p), p, nullptr, PlanOptions{}, &rep);
+    EXPECT_EQ(rep.Count(Code::kPlanDrawnInColour), 0u) << plan;
+  }
+}
+
 }  // namespace
 }  // namespace indoorkit

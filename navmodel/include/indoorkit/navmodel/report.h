@@ -98,6 +98,7 @@ enum class Code : int {
   kPlanSheetFromLines = 1427,
   kPlanRegionFillsPicture = 1428,
   kPlanSheetTurned = 1429,
+  kPlanDrawnInColour = 1430,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,
