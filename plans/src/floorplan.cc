@@ -887,6 +887,18 @@ cv::Mat1b AcrossSigns(const cv::Mat1b& fill, const cv::Mat1b& hidden) {
 // Returns the ink of such bars (all of it round each, the long lines through it excepted) and
 // words (their glyphs), to be taken out of the walls; `labels` counts them. All on the plan's
 // box.
+// The brightness's variation along the rows of `r` per unit of ink darkness: glyphs, their
+// counters and the gaps between them modulate it, a wall's ink is flat but for its ends.
+double RowTexture(const cv::Mat1b& gray, const cv::Rect& r) {
+  double var = 0, ink_sum = 0;
+  for (int y = r.y; y < r.br().y; ++y)
+    for (int x = r.x; x + 1 < r.br().x; ++x) {
+      var += std::abs(int(gray(y, x + 1)) - int(gray(y, x)));
+      ink_sum += 255 - gray(y, x);
+    }
+  return var / std::max(1.0, ink_sum);
+}
+
 cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box, double s, int max_gap_px, int* labels) {
   *labels = 0;
   const cv::Mat1b gray = e.gray(box);
@@ -924,7 +936,13 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
         bool any = false;
         for (int y = b.y; y < b.br().y && !any; ++y) any = ink(y, x) != 0;
         run = any ? run + 1 : 0;
-        if (run >= run_len) return true;
+        // A wall runs on flat; the glyphs of the next room's label, set close (narrow rooms
+        // in a row, their labels as wide as the rooms), modulate their rows (seed 102).
+        if (run >= run_len) {
+          const cv::Rect r(dir < 0 ? x : x - run + 1, b.y, run, b.height);
+          if (RowTexture(gray, r) < 0.1) return true;
+          break;
+        }
       }
     }
     return false;
@@ -943,13 +961,7 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
     // darkness (measured on generated plans): over the whole bar walls 0.02-0.07, blurred
     // labels 0.09-0.5; over its inside, the ends left out, walls under 0.03, labels 0.06-0.11.
     auto texture = [&](int inset_x, int inset_y) {
-      double var = 0, ink_sum = 0;
-      for (int y = b.y + inset_y; y < b.br().y - inset_y; ++y)
-        for (int x = b.x + inset_x; x + 1 < b.br().x - inset_x; ++x) {
-          var += std::abs(int(gray(y, x + 1)) - int(gray(y, x)));
-          ink_sum += 255 - gray(y, x);
-        }
-      return var / std::max(1.0, ink_sum);
+      return RowTexture(gray, cv::Rect(b.x + inset_x, b.y + inset_y, b.width - 2 * inset_x, b.height - 2 * inset_y));
     };
     if (texture(0, 0) < 0.1 && texture(2, 1) < 0.06) continue;
     const cv::Rect g = Padded(b, 2, ink.size());
@@ -960,44 +972,51 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
   // them) a label high, off the walls' lines. Bridged along their row, such a label and the
   // partition it nearly touches, and the next room's label, were a wall across both rooms
   // (seed 44, cad at 15 px/m: 15 small rooms in two).
-  const cv::Mat1b loose = ink & ~keep;
-  int join = 0;
-  const std::vector<cv::Rect> words = GlyphWords(loose, s, 4, &join);
-  const int glyph_h = 2 * join;
-  cv::Mat1i gl, gs;
-  cv::Mat gc;
-  if (!words.empty()) cv::connectedComponentsWithStats(loose, gl, gs, gc, 8, CV_32S);
-  for (const cv::Rect& b : words) {
-    if (b.height < 4 || b.height > max_h || b.width > 8 * b.height || cv::countNonZero(o(b)) > 0 || on_wall_line(b))
-      continue;
-    // Its glyphs only: a partition's stub the word's box takes in stays.
-    cv::Mat1b glyphs = cv::Mat1b::zeros(b.size());
-    std::set<int> glyph_ids;
-    int word_ink = 0, glyph_ink = 0;
-    for (int y = b.y; y < b.br().y; ++y)
-      for (int x = b.x; x < b.br().x; ++x) {
-        const int k = gl(y, x);
-        if (k <= 0) continue;
-        ++word_ink;
-        if (gs(k, cv::CC_STAT_HEIGHT) <= 1.3 * glyph_h + 1 && gs(k, cv::CC_STAT_WIDTH) <= 2 * glyph_h + 1) {
-          glyphs(y - b.y, x - b.x) = 255;
-          if (gs(k, cv::CC_STAT_HEIGHT) >= 0.6 * glyph_h && gs(k, cv::CC_STAT_WIDTH) <= 1.5 * gs(k, cv::CC_STAT_HEIGHT))
-            glyph_ids.insert(k);
-          ++glyph_ink;
+  // Each pass takes the words of `src`'s glyphs: the ink as it is, then opened by 3 px, which
+  // parts glyphs from a door's arc drawn thin that touches them (the arc made the glyph it
+  // touched no glyph, the word fell short of three, and the word's end, prolonged to the
+  // partition beyond, cut the room across: seed 112).
+  auto take_words = [&](const cv::Mat1b& src) {
+    int join = 0;
+    const std::vector<cv::Rect> words = GlyphWords(src, s, 4, &join);
+    const int glyph_h = 2 * join;
+    cv::Mat1i gl, gs;
+    cv::Mat gc;
+    if (!words.empty()) cv::connectedComponentsWithStats(src, gl, gs, gc, 8, CV_32S);
+    for (const cv::Rect& b : words) {
+      if (b.height < 4 || b.height > max_h || b.width > 8 * b.height || cv::countNonZero(o(b)) > 0 || on_wall_line(b))
+        continue;
+      // Its glyphs only: a partition's stub the word's box takes in stays.
+      cv::Mat1b glyphs = cv::Mat1b::zeros(b.size());
+      std::set<int> glyph_ids;
+      int word_ink = 0, glyph_ink = 0;
+      for (int y = b.y; y < b.br().y; ++y)
+        for (int x = b.x; x < b.br().x; ++x) {
+          const int k = gl(y, x);
+          if (k <= 0) continue;
+          ++word_ink;
+          if (gs(k, cv::CC_STAT_HEIGHT) <= 1.3 * glyph_h + 1 && gs(k, cv::CC_STAT_WIDTH) <= 2 * glyph_h + 1) {
+            glyphs(y - b.y, x - b.x) = 255;
+            if (gs(k, cv::CC_STAT_HEIGHT) >= 0.6 * glyph_h && gs(k, cv::CC_STAT_WIDTH) <= 1.5 * gs(k, cv::CC_STAT_HEIGHT))
+              glyph_ids.insert(k);
+            ++glyph_ink;
+          }
         }
-      }
-    // ... of three glyphs or more, each a glyph high and no wider than 1.5 times that, most of
-    // its ink (a wall's piece between two doors, its partition's stub on it, is a word of one
-    // or two pieces, seed 22; a dashed partition one of dashes a few pixels high, seed 39; a
-    // corridor wall broken by doors, their leaves open, one of long L's).
-    if (glyph_ids.size() < 3 || glyph_ink < 0.8 * word_ink) continue;
-    const cv::Rect g = Padded(b, 2, ink.size());
-    cv::Mat1b near = cv::Mat1b::zeros(g.size());
-    glyphs.copyTo(near(b - g.tl()));
-    cv::dilate(near, near, cv::Mat());
-    o(g) |= all(g) & near & ~keep(g);
-    ++*labels;
-  }
+      // ... of three glyphs or more, each a glyph high and no wider than 1.5 times that, most of
+      // its ink (a wall's piece between two doors, its partition's stub on it, is a word of one
+      // or two pieces, seed 22; a dashed partition one of dashes a few pixels high, seed 39; a
+      // corridor wall broken by doors, their leaves open, one of long L's).
+      if (glyph_ids.size() < 3 || glyph_ink < 0.8 * word_ink) continue;
+      const cv::Rect g = Padded(b, 2, ink.size());
+      cv::Mat1b near = cv::Mat1b::zeros(g.size());
+      glyphs.copyTo(near(b - g.tl()));
+      cv::dilate(near, near, cv::Mat());
+      o(g) |= all(g) & near & ~keep(g);
+      ++*labels;
+    }
+  };
+  take_words(ink & ~keep);
+  take_words(thick);
   return out;
 }
 

@@ -1022,6 +1022,37 @@ TEST(PlanStages, LabelsThatTouchThePartitionsAreNoWalls) {
   EXPECT_NE(rooms(opt).first, 7) << "the labels taken as walls cut the rooms";
 }
 
+TEST(PlanStages, LabelsAsWideAsTheirRoomsSetSideBySideAreNoWall) {
+  // Seed 102's row of narrow rooms (fr, 11 px/m): each label nearly as wide as its room, printed
+  // over the partitions on a patch of paper that hides them, the labels nearly touching. Each
+  // label's glyphs blur into a bar, and beyond its ends the next labels run on along its
+  // rows like a wall's line beyond a door - but modulated by their glyphs, not flat: they
+  // are labels, and the rooms are not cut across.
+  cv::Mat3f img(300, 900, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0), paper(245, 245, 245);
+  const int room = 44, x_start = 100, rooms = 8;  // 4 m rooms at 11 px/m, labels 3.4 m wide
+  cv::rectangle(img, cv::Rect(x_start, 100, rooms * room, 100), k, 4);  // a 2.7 m corridor below y = 170
+  cv::line(img, cv::Point(x_start, 170), cv::Point(x_start + rooms * room, 170), k, 2);
+  for (int i = 1; i < rooms; ++i) cv::line(img, cv::Point(x_start + room * i, 102), cv::Point(x_start + room * i, 169), k, 1);
+  cv::line(img, cv::Point(x_start + 10, 185), cv::Point(x_start + 300, 185), cv::Scalar(60, 160, 30), 3);  // the route line
+  for (int i = 0; i < rooms; ++i) {
+    const int x0 = x_start + room * i;
+    const std::string label = "B-00" + std::to_string(i + 1);
+    int base = 0;
+    const cv::Size ts = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.34, 1, &base);
+    const cv::Point at(x0 + room / 2 - ts.width / 2, 134);
+    cv::rectangle(img, cv::Rect(at.x - 1, at.y - ts.height - 1, ts.width + 2, ts.height + 3), paper, cv::FILLED);
+    cv::putText(img, label, at, cv::FONT_HERSHEY_SIMPLEX, 0.34, k, 1, cv::LINE_AA);
+    cv::line(img, cv::Point(x0 + 10, 170), cv::Point(x0 + 20, 170), paper, 3);  // a door 0.9 m wide
+  }
+  const cv::Mat3b photo = Photographed(img, 1.2, 1.5, 23);
+  ExtractOptions opt;
+  opt.split_at_labels = false;
+  const plans::FloorPlanPx fp = ExtractAt(photo, 11.0, opt);
+  EXPECT_EQ(RoomsAbove(fp, 175), rooms) << "a room each";
+  EXPECT_EQ(Corridors(fp), 1);
+}
+
 TEST(PlanStages, AHatchedWallBetweenDoorsIsNoLabel) {
   // The corridor wall drawn thick (0.5 m) in outline with a hatch, broken by a door into each
   // room: its pieces between the doors are short bars a few times as long as they are thick,
@@ -2129,6 +2160,24 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
     const EvalResult e = ScoreAgainstItsStorey(w, r);
     EXPECT_GT(e.spaces.recall, min_recall) << seed;
     EXPECT_LT(e.boundary_rms_m, 0.4) << seed;
+  }
+}
+
+TEST(PlanPipeline, LabelsTouchingDoorArcsDoNotCutTheirRooms) {
+  // Seeds 112 and 116 (cad, 14 px/m): a room's number set beside the door in its side wall,
+  // the door's swing drawn thin touching its first glyph. Joined to the arc, that glyph was
+  // no glyph, the word fell short of three and stayed in the walls, and its end, prolonged to
+  // the wall across, cut the room in two: precision 0.68 and 0.72, recall 0.79 and 0.78. The
+  // glyphs part from the arc in the ink opened by 3 px.
+  for (const auto& [seed, min_precision] : std::vector<std::pair<uint64_t, double>>{{112, 0.8}, {116, 0.85}}) {
+    samples::WorldOptions wo;
+    wo.seed = seed;
+    Report report;
+    const GeneratedRun g = RunOnGeneratedWorld(wo, &report);
+    ASSERT_TRUE(g.result.georeferenced) << seed;
+    const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
+    EXPECT_GT(e.spaces.precision, min_precision) << seed;
+    EXPECT_GT(e.spaces.recall, 0.85) << seed;
   }
 }
 
