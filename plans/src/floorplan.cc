@@ -984,7 +984,11 @@ cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box,
     cv::Mat gc;
     if (!words.empty()) cv::connectedComponentsWithStats(src, gl, gs, gc, 8, CV_32S);
     for (const cv::Rect& b : words) {
-      if (b.height < 4 || b.height > max_h || b.width > 8 * b.height || cv::countNonZero(o(b)) > 0 || on_wall_line(b))
+      // (A word mostly taken already is skipped: a bar of its glyphs, the word found again in
+      // the opened ink. A piece of it taken as a bar of its own - its first glyph and a bit
+      // of the wall it touches - leaves the rest to take: seed 169.)
+      if (b.height < 4 || b.height > max_h || b.width > 8 * b.height ||
+          cv::countNonZero(o(b) & src(b)) >= 0.5 * cv::countNonZero(src(b)) || on_wall_line(b))
         continue;
       // Its glyphs only: a partition's stub the word's box takes in stays.
       cv::Mat1b glyphs = cv::Mat1b::zeros(b.size());

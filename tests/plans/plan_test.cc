@@ -2163,13 +2163,16 @@ TEST(PlanPipeline, WorldsThatOnceWentWrong) {
   }
 }
 
-TEST(PlanPipeline, LabelsTouchingDoorArcsDoNotCutTheirRooms) {
+TEST(PlanPipeline, LabelsTouchingDoorArcsOrWallsDoNotCutTheirRooms) {
   // Seeds 112 and 116 (cad, 14 px/m): a room's number set beside the door in its side wall,
   // the door's swing drawn thin touching its first glyph. Joined to the arc, that glyph was
   // no glyph, the word fell short of three and stayed in the walls, and its end, prolonged to
   // the wall across, cut the room in two: precision 0.68 and 0.72, recall 0.79 and 0.78. The
-  // glyphs part from the arc in the ink opened by 3 px.
-  for (const auto& [seed, min_precision] : std::vector<std::pair<uint64_t, double>>{{112, 0.8}, {116, 0.85}}) {
+  // glyphs part from the arc in the ink opened by 3 px. Seed 169 (din): a bar of a label's
+  // first glyph and a bit of the wall beside it, taken, kept the rest of the word in the walls
+  // (precision 0.812, recall 0.886; 0.851, 0.909 before the bar was taken).
+  for (const auto& [seed, min_precision] :
+       std::vector<std::pair<uint64_t, double>>{{112, 0.85}, {116, 0.85}, {169, 0.83}}) {
     samples::WorldOptions wo;
     wo.seed = seed;
     Report report;
