@@ -147,34 +147,42 @@ namespace {
 // such pieces outweigh the neutral ink (`dark` outside `colour`).
 cv::Mat1b LineWorkInColour(const cv::Mat1b& colour, const cv::Mat1b& hue, const cv::Mat1b& dark) {
   cv::Mat1b out = cv::Mat1b::zeros(colour.size());
-  const double neutral = cv::countNonZero(dark & ~colour);
   const int reach = std::max(colour.cols, colour.rows) / 10;
   cv::Mat1i lab, st;
   cv::Mat1d centroids;
   const int n = cv::connectedComponentsWithStats(colour, lab, st, centroids, 8, CV_32S);
-  std::vector<std::array<int, 4>> votes(size_t(n), std::array<int, 4>{});
-  for (int y = 0; y < lab.rows; ++y)
-    for (int x = 0; x < lab.cols; ++x) {
-      const int l = lab(y, x);
-      if (!l) continue;
-      const int h = hue(y, x);
-      const int c = (h < kRedHueEnd || h >= kRedHueStart) ? 0 : h < kGreenHueStart ? 1 : h < kGreenHueEnd ? 2 : 3;
-      ++votes[size_t(l)][size_t(c)];
-    }
-  std::vector<int> line_class(size_t(n), -1);  // the hue class of a piece of line work, else -1
-  std::array<double, 4> line_work{};
+  std::vector<uchar> line(size_t(n), 0);  // shaped as line work
+  bool any = false;
   for (int l = 1; l < n; ++l) {
     const int x = st(l, cv::CC_STAT_LEFT), y = st(l, cv::CC_STAT_TOP);
     const int w = st(l, cv::CC_STAT_WIDTH), h = st(l, cv::CC_STAT_HEIGHT), a = st(l, cv::CC_STAT_AREA);
     const bool at_edge = x == 0 || y == 0 || x + w == colour.cols || y + h == colour.rows;
     const bool round_all = w >= 0.95 * colour.cols && h >= 0.95 * colour.rows;  // a frame, a backdrop
-    if (at_edge || round_all || a >= 0.35 * double(w) * h || std::max(w, h) < reach) continue;
+    line[size_t(l)] = !at_edge && !round_all && a < 0.35 * double(w) * h && std::max(w, h) >= reach;
+    any = any || line[size_t(l)];
+  }
+  if (!any) return out;
+  // Each piece's hue class by its pixels' votes.
+  std::vector<std::array<int, 4>> votes(size_t(n), std::array<int, 4>{});
+  for (int y = 0; y < lab.rows; ++y)
+    for (int x = 0; x < lab.cols; ++x) {
+      const int l = lab(y, x);
+      if (!line[size_t(l)]) continue;
+      const int h = hue(y, x);
+      const int c = (h < kRedHueEnd || h >= kRedHueStart) ? 0 : h < kGreenHueStart ? 1 : h < kGreenHueEnd ? 2 : 3;
+      ++votes[size_t(l)][size_t(c)];
+    }
+  std::vector<int> line_class(size_t(n), -1);
+  std::array<double, 4> line_work{};
+  for (int l = 1; l < n; ++l) {
+    if (!line[size_t(l)]) continue;
     const auto& v = votes[size_t(l)];
     line_class[size_t(l)] = int(std::max_element(v.begin(), v.end()) - v.begin());
-    line_work[size_t(line_class[size_t(l)])] += a;
+    line_work[size_t(line_class[size_t(l)])] += st(l, cv::CC_STAT_AREA);
   }
+  const double neutral = cv::countNonZero(dark & ~colour);
   std::vector<uchar> take(size_t(n), 0);
-  bool any = false;
+  any = false;
   for (int l = 1; l < n; ++l) {
     const int c = line_class[size_t(l)];
     take[size_t(l)] = c >= 0 && line_work[size_t(c)] > neutral;
