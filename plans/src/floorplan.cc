@@ -46,6 +46,10 @@ namespace {
 // exit signs): [kGreenHueStart, kGreenHueEnd); yellow lies below it, blue above.
 constexpr int kRedHueEnd = 12, kRedHueStart = 160;
 constexpr int kGreenHueStart = 35, kGreenHueEnd = 90;
+// The signal colour a hue belongs to: 0 red, 1 yellow, 2 green, 3 blue (and beyond).
+int HueClass(int hue) {
+  return hue < kRedHueEnd || hue >= kRedHueStart ? 0 : hue < kGreenHueStart ? 1 : hue < kGreenHueEnd ? 2 : 3;
+}
 
 // r grown by k px on every side, clipped to an image of the given size.
 cv::Rect Padded(const cv::Rect& r, int k, const cv::Size& bounds) {
@@ -144,8 +148,8 @@ namespace {
 // The pieces of `colour` drawn as the picture's line work (see Enhance): sparse (under 0.35 of
 // their box), reaching across a tenth of the picture's long side, clear of its edge and not
 // round 95 % of it, of a hue class (red, yellow, green, blue: the piece's most common) whose
-// such pieces outweigh the neutral ink (`dark` outside `colour`).
-cv::Mat1b LineWorkInColour(const cv::Mat1b& colour, const cv::Mat1b& hue, const cv::Mat1b& dark) {
+// such pieces outweigh the neutral ink (`gray` under `dark_level`, outside `colour`).
+cv::Mat1b LineWorkInColour(const cv::Mat1b& colour, const cv::Mat1b& hue, const cv::Mat1b& gray, double dark_level) {
   cv::Mat1b out = cv::Mat1b::zeros(colour.size());
   const int reach = std::max(colour.cols, colour.rows) / 10;
   cv::Mat1i lab, st;
@@ -168,9 +172,7 @@ cv::Mat1b LineWorkInColour(const cv::Mat1b& colour, const cv::Mat1b& hue, const 
     for (int x = 0; x < lab.cols; ++x) {
       const int l = lab(y, x);
       if (!line[size_t(l)]) continue;
-      const int h = hue(y, x);
-      const int c = (h < kRedHueEnd || h >= kRedHueStart) ? 0 : h < kGreenHueStart ? 1 : h < kGreenHueEnd ? 2 : 3;
-      ++votes[size_t(l)][size_t(c)];
+      ++votes[size_t(l)][size_t(HueClass(hue(y, x)))];
     }
   std::vector<int> line_class(size_t(n), -1);
   std::array<double, 4> line_work{};
@@ -180,7 +182,7 @@ cv::Mat1b LineWorkInColour(const cv::Mat1b& colour, const cv::Mat1b& hue, const 
     line_class[size_t(l)] = int(std::max_element(v.begin(), v.end()) - v.begin());
     line_work[size_t(line_class[size_t(l)])] += st(l, cv::CC_STAT_AREA);
   }
-  const double neutral = cv::countNonZero(dark & ~colour);
+  const double neutral = cv::countNonZero((gray < dark_level) & ~colour);
   std::vector<uchar> take(size_t(n), 0);
   any = false;
   for (int l = 1; l < n; ++l) {
@@ -247,7 +249,7 @@ Enhanced Enhance(const cv::Mat3b& img, const ExtractOptions& opt) {
   // 1-300: 0.42 of the neutral ink at most; deepfloorplan's 45719584, walls in dark red, 2.2).
   // A coloured board, frame or wall round the sheet (reaching the picture's edge, or round
   // all of it) is no line work: taken for ink, it had six generated plans lose every space.
-  const cv::Mat1b drawn_in_colour = LineWorkInColour(e.colour, hch[0], g < opt.dark_threshold * 255);
+  const cv::Mat1b drawn_in_colour = LineWorkInColour(e.colour, hch[0], g, opt.dark_threshold * 255);
   e.colour &= ~drawn_in_colour;
   e.drawn_in_colour_px = cv::countNonZero(drawn_in_colour);
   const cv::Mat1b colour_core = e.colour.clone();
@@ -668,8 +670,7 @@ cv::Mat1b SignBlobs(const cv::Mat1b& colour, const cv::Mat3b& hsv, int min_satur
       // The colour mask reaches past the colour (its blurred rim); the rim takes the hue
       // of its colour below, the neutral paper's hue means nothing.
       if (!c[x] || h[x][1] < min_saturation) continue;
-      const int hu = h[x][0];
-      o[x] = hu < kRedHueEnd || hu >= kRedHueStart ? 1 : hu < kGreenHueStart ? 2 : hu < kGreenHueEnd ? 3 : 4;
+      o[x] = uchar(1 + HueClass(h[x][0]));
     }
   }
   // Signs are printed at a size on paper, not in metres: on a plan drawn small a sign
