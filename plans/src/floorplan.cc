@@ -1540,9 +1540,11 @@ struct Treads {
 // period either side along most of the width (the glyphs of a label set evenly make a
 // period, but no lines across the box). The count is the longest run of such lines, joined
 // across lines missed under a sign, a label or an arrow's head. With `near_lines`, a line is
-// also taken a pixel beside where the profile's peak puts it.
+// also taken a pixel beside where the profile's peak puts it. With `faint`, a line is also
+// one whose mean contrast is 0.02 in three bands of rows in four (a sixth of the width each):
+// treads 3-4 px apart on a plan drawn small, as dark against the paper as the photo's noise.
 Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int core0, int core1, double min_px,
-                   double max_px, bool near_lines) {
+                   double max_px, bool near_lines, bool faint) {
   Treads out;
   const int n = axis == 0 ? dark.cols : dark.rows, across = axis == 0 ? dark.rows : dark.cols;
   core0 = std::max(0, core0), core1 = std::min(n, core1);
@@ -1649,15 +1651,28 @@ Treads TreadsAlong(const cv::Mat1f& dark, const cv::Mat1b& hidden, int axis, int
   auto is_line = [&](int k) {
     const int m0 = std::max(0, k - h), m1 = std::min(n - 1, k + h);
     int on = 0, seen = 0;
+    // (`faint`: each band's mean contrast, the noise averaged out.)
+    const int band = std::max(3, across / 6);
+    int bands_on = 0, bands_seen = 0, band_rows = 0;
+    double band_sum = 0;
+    auto close_band = [&]() {
+      if (band_rows >= (band + 1) / 2) ++bands_seen, bands_on += band_sum / band_rows > 0.02;
+      band_rows = 0, band_sum = 0;
+    };
     for (int j = 0; j < across; ++j) {
+      if (j > 0 && j % band == 0) close_band();
       if (off(j, k)) continue;
       ++seen;
       float v = at(j, k);
       if (k > 0) v = std::max(v, at(j, k - 1));
       if (k + 1 < n) v = std::max(v, at(j, k + 1));
-      on += v - 0.5f * (at(j, m0) + at(j, m1)) > 0.04f;
+      const float d = v - 0.5f * (at(j, m0) + at(j, m1));
+      on += d > 0.04f;
+      band_sum += d, ++band_rows;
     }
-    return on >= 0.6 * seen && on >= 0.4 * across;
+    close_band();
+    if (on >= 0.6 * seen && on >= 0.4 * across) return true;
+    return faint && bands_seen >= 3 && bands_on >= 0.75 * bands_seen && seen >= 0.6 * across;
   };
   auto hidden_at = [&](int k) {
     int covered = 0;
@@ -2500,6 +2515,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // Looked at along the run two metres beyond the block either way, and a metre further
       // (up to 4 m) while the treads run on to the end: the ink of a flight crossed by a
       // sign or a label is not all in its block (nor in one block).
+      bool faint = false;  // TreadsAlong's `faint`, below
       auto look_along = [&](int axis, int lo, int hi, cv::Rect* rect) {
         cv::Rect r = axis == 0 ? cv::Rect(box.x - lo, box.y, box.width + lo + hi, box.height)
                                : cv::Rect(box.x, box.y - lo, box.width, box.height + lo + hi);
@@ -2511,14 +2527,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         dark.setTo(0, hidden);
         const int core0 = axis == 0 ? box.x - r.x : box.y - r.y;
         const int core1 = core0 + (axis == 0 ? box.width : box.height);
-        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s, cored);
+        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s, cored, faint);
         // Narrowed to the flights' width where the block holds more (walls drawn double,
         // a shaft beside): once.
         const int across = axis == 0 ? r.height : r.width;
         if (t.spacing_px > 0 && t.across1 - t.across0 < 0.85 * across && t.across1 - t.across0 >= 0.8 * s) {
           const cv::Rect sub = axis == 0 ? cv::Rect(0, t.across0, r.width, t.across1 - t.across0)
                                          : cv::Rect(t.across0, 0, t.across1 - t.across0, r.height);
-          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s, cored);
+          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s, cored, faint);
           r = cv::Rect(r.tl() + sub.tl(), sub.size());
         }
         *rect = r;
@@ -2528,21 +2544,28 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       bool run_x = true;
       cv::Rect look = box;
       const int metre = std::max(1, int(std::lround(s)));
-      for (int axis = 0; axis < 2; ++axis) {
-        int lo = 2 * metre, hi = 2 * metre;
-        cv::Rect r;
-        Treads t = look_along(axis, lo, hi, &r);
-        for (int more = 0; more < 6 && t.lines >= 4; ++more) {
-          const int n = axis == 0 ? r.width : r.height;
-          const int start = axis == 0 ? r.x : r.y, plan0 = axis == 0 ? pr.box.x : pr.box.y;
-          const int plan1 = plan0 + (axis == 0 ? pr.box.width : pr.box.height);
-          const bool at_lo = t.first < 1.5 * t.spacing_px && start > plan0 && lo < 4 * metre;
-          const bool at_hi = t.last > n - 1 - 1.5 * t.spacing_px && start + n < plan1 && hi < 4 * metre;
-          if (!at_lo && !at_hi) break;
-          lo += at_lo ? metre : 0, hi += at_hi ? metre : 0;
-          t = look_along(axis, lo, hi, &r);
+      // Treads as the strict test finds them, else as faint lines (the bands' test: a flight
+      // drawn small and blurred, its treads 3-4 px apart; seed 2's far staircase at 11.6 px/m
+      // was a ring round its block, IoU 0.40). A flight found by the strict test keeps its
+      // box: the looser test also finds the landing's outline beside it.
+      for (faint = false;; faint = true) {
+        for (int axis = 0; axis < 2; ++axis) {
+          int lo = 2 * metre, hi = 2 * metre;
+          cv::Rect r;
+          Treads t = look_along(axis, lo, hi, &r);
+          for (int more = 0; more < 6 && t.lines >= 4; ++more) {
+            const int n = axis == 0 ? r.width : r.height;
+            const int start = axis == 0 ? r.x : r.y, plan0 = axis == 0 ? pr.box.x : pr.box.y;
+            const int plan1 = plan0 + (axis == 0 ? pr.box.width : pr.box.height);
+            const bool at_lo = t.first < 1.5 * t.spacing_px && start > plan0 && lo < 4 * metre;
+            const bool at_hi = t.last > n - 1 - 1.5 * t.spacing_px && start + n < plan1 && hi < 4 * metre;
+            if (!at_lo && !at_hi) break;
+            lo += at_lo ? metre : 0, hi += at_hi ? metre : 0;
+            t = look_along(axis, lo, hi, &r);
+          }
+          if (t.lines > best.lines) best = t, run_x = axis == 0, look = r;
         }
-        if (t.lines > best.lines) best = t, run_x = axis == 0, look = r;
+        if (best.lines >= 6 || faint || !opt.faint_treads) break;
       }
       if (best.lines < 6) {
         // Flights are a rectangle of treads; what the closing joined to them through a wall's

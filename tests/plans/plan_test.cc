@@ -2055,10 +2055,11 @@ struct GeneratedRun {
   PlanOptions opt;
   PlanResult result;
 };
-GeneratedRun RunOnGeneratedWorld(const samples::WorldOptions& wo, Report* report) {
+GeneratedRun RunOnGeneratedWorld(const samples::WorldOptions& wo, Report* report, const ExtractOptions& extract = {}) {
   GeneratedRun g;
   g.world = samples::GenerateWorld(wo);
   g.osm = ReadOsmFromString(g.world.osm_xml, "n.osm");
+  g.opt.extract = extract;
   g.opt.storey = g.world.plan_storey;
   g.result = RunPlanPipeline(g.world.photo_jpg, "photo.jpg", &g.osm, g.opt, report);
   return g;
@@ -2181,6 +2182,26 @@ TEST(PlanPipeline, LabelsTouchingDoorArcsOrWallsDoNotCutTheirRooms) {
     const EvalResult e = ScoreAgainstItsStorey(g.world, g.result);
     EXPECT_GT(e.spaces.precision, min_precision) << seed;
     EXPECT_GT(e.spaces.recall, 0.85) << seed;
+  }
+}
+
+TEST(PlanPipeline, FaintTreadsOfStaircasesDrawnSmallAreCounted) {
+  // Seeds 2 (fr, 11.6 px/m) and 25 (din): treads 3-4 px apart that the photo's blur and noise
+  // leave a few grey levels darker than the gaps between them, at half of their rows. The
+  // strict line test found no flight there (seed 2's far stair room a ring round its block,
+  // IoU 0.40); the bands' mean contrast finds every line, and the stair room is one space.
+  for (const uint64_t seed : {2u, 25u}) {
+    samples::WorldOptions wo;
+    wo.seed = seed;
+    auto stairs_matched = [&](const ExtractOptions& opt) {
+      Report report;
+      const GeneratedRun g = RunOnGeneratedWorld(wo, &report, opt);
+      return ScoreAgainstItsStorey(g.world, g.result).spaces.matched_by_kind[size_t(SpaceKind::kStairs)];
+    };
+    ExtractOptions opt;
+    const int with = stairs_matched(opt);
+    opt.faint_treads = false;
+    EXPECT_GT(with, stairs_matched(opt)) << seed;
   }
 }
 
