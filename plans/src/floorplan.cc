@@ -1224,6 +1224,162 @@ std::vector<cv::Rect> GlyphWords(const cv::Mat1b& glyphs, double px_per_m, size_
   return words;
 }
 
+// Partitions drawn so faint that no pixel of them is ink, or only pieces (hairlines 2-4 grey
+// levels below the paper after the photo's blur and noise; seed 45, din at 14 px/m): a line
+// that runs straight across a free region from wall to wall is looked for on the whole run at
+// once, where the noise averages out. On each row (column), a run is where the region lies
+// 4 px either side and the row itself is the region or faint ink (the pieces the hairline
+// test found); each run 1.5 m or longer is a candidate. Its dip: the mean grey of the darker
+// side's row, 4 px off, less the row's (a line is darker than the paper on both sides, not
+// beside a darker line; signal colours and the free space's other ink, glyphs, left out, 2 px
+// round). It must be at least 2 grey levels and stand 4.5 noise units above zero (the noise:
+// the spread of the pixels' dips over the region, divided by the root of half the run:
+// neighbouring pixels share the blur); the largest within 2 px across (one cut a line); carried
+// by 6 of the run's 8 stretches (a door's gap in it at most; a label's glyphs in a row dip on
+// one or two). The region must run on a metre beyond it on both sides, at 70 % of its length.
+// Stair flights (their treads are such lines) are left alone. Returns the cuts.
+cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const cv::Mat1b& faint_ink,
+                             const std::vector<cv::Rect>& stair_boxes, double s, int* count) {
+  cv::Mat1b cuts_all = cv::Mat1b::zeros(free_all.size());
+  *count = 0;
+  const cv::Rect roi = Padded(cv::boundingRect(free_all), 4, free_all.size());
+  if (roi.area() <= 0) return cuts_all;
+  constexpr int kOff = 4;
+  const int min_run = std::max(12, int(std::lround(1.5 * s)));
+  const int beyond = std::max(6, int(std::lround(1.0 * s)));
+  cv::Mat1b usable = free_all(roi).clone();
+  for (const auto& b : stair_boxes) {
+    const cv::Rect pad = Padded(b - roi.tl(), int(std::lround(0.5 * s)), usable.size());
+    if (pad.area() > 0) usable(pad).setTo(0);
+  }
+  cv::Mat1f g;
+  e.gray(roi).convertTo(g, CV_32F);
+  cv::Mat1b cuts = cuts_all(roi);
+  for (int axis = 0; axis < 2; ++axis) {
+    // Left out of the sums: signal colours and the ink in the free space (glyphs, a name set
+    // small and pale under a room's number), 2 px round, but for faint ink that runs along the
+    // axis for 7 px (what the hairline test found of the partition itself).
+    cv::Mat1b along_axis, skip;
+    cv::morphologyEx(faint_ink(roi), along_axis, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_RECT, axis == 0 ? cv::Size(7, 1) : cv::Size(1, 7)));
+    cv::dilate(e.colour(roi) | (e.dark(roi) & free_all(roi) & ~along_axis), skip,
+               cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+    // Rows of the (transposed, for columns) images.
+    cv::Mat1b fr, sk, fa;
+    cv::Mat1f gr;
+    if (axis == 0) fr = usable, sk = skip, gr = g, fa = faint_ink(roi);
+    else cv::transpose(usable, fr), cv::transpose(skip, sk), cv::transpose(g, gr), cv::transpose(faint_ink(roi), fa);
+    cv::Mat1f dip = cv::Mat1f::zeros(gr.size());
+    for (int y = kOff; y + kOff < gr.rows; ++y)
+      for (int x = 0; x < gr.cols; ++x) dip(y, x) = 0.5f * (gr(y - kOff, x) + gr(y + kOff, x)) - gr(y, x);
+    cv::Mat1i lab;
+    cv::Mat1i st;
+    cv::Mat cen;
+    const int n = cv::connectedComponentsWithStats(fr, lab, st, cen, 4, CV_32S);
+    // Each region's noise: the median absolute dip over its pixels (x 1.4826).
+    std::vector<std::vector<float>> vals{size_t(n)};
+    for (int y = kOff; y + kOff < gr.rows; ++y)
+      for (int x = 0; x < gr.cols; ++x)
+        if (const int l = lab(y, x); l > 0 && !sk(y, x) && (x + y) % 3 == 0) vals[size_t(l)].push_back(std::abs(dip(y, x)));
+    std::vector<float> noise(size_t(n), 0.f);
+    for (int l = 1; l < n; ++l) {
+      auto& v = vals[size_t(l)];
+      if (v.size() < 50) continue;
+      std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+      noise[size_t(l)] = 1.4826f * v[v.size() / 2];
+    }
+    struct Cand { int y, x0, x1; double z; };
+    std::vector<Cand> cands;
+    // Score of the run [x0, x1] on row y: its mean dip and the stretches carrying it.
+    // Score of the run [x0, x1] on row y: its dip (the darker side's mean grey less the
+    // line's: a line is darker than the paper on both sides, not beside a darker line) and
+    // how many of its stretches carry it.
+    auto score = [&](int y, int x0, int x1, double* mean, int* carried) {
+      constexpr int kParts = 8;
+      double above[kParts + 1] = {0}, below[kParts + 1] = {0}, line[kParts + 1] = {0};
+      int part_n[kParts + 1] = {0};
+      for (int x = x0; x <= x1; ++x) {
+        if (sk(y, x)) continue;
+        const int k = std::min(kParts - 1, (x - x0) * kParts / (x1 - x0 + 1));
+        for (int q : {k, kParts}) {
+          above[q] += gr(y - kOff, x), below[q] += gr(y + kOff, x), line[q] += gr(y, x);
+          ++part_n[q];
+        }
+      }
+      const int m = part_n[kParts];
+      if (m < 0.6 * (x1 - x0 + 1)) return 0;
+      auto dip_of = [&](int q) { return (std::min(above[q], below[q]) - line[q]) / part_n[q]; };
+      *mean = dip_of(kParts);
+      *carried = 0;
+      for (int k = 0; k < kParts; ++k) *carried += part_n[k] == 0 || dip_of(k) > 0.3 * *mean;
+      return m;
+    };
+    for (int y = kOff + 2; y + kOff + 2 < gr.rows; ++y) {
+      // A column is on the run where the region lies kOff px either side and the row itself
+      // is the region or a faint line (what the hairline detector found of the partition).
+      auto on = [&](int x) {
+        const int l = lab(y - kOff, x);
+        return l > 0 && lab(y + kOff, x) == l && (lab(y, x) == l || fa(y, x)) ? l : 0;
+      };
+      for (int x = 0; x < gr.cols;) {
+        const int l = on(x);
+        if (l == 0) { ++x; continue; }
+        int x1 = x;
+        while (x1 + 1 < gr.cols && on(x1 + 1) == l) ++x1;
+        const int x0 = x;
+        x = x1 + 1;
+        if (x1 - x0 + 1 < min_run || noise[size_t(l)] <= 0) continue;
+        double mean = 0;
+        int carried = 0;
+        const int m = score(y, x0, x1, &mean, &carried);
+        if (m == 0 || mean < 2.0 || carried < 6) continue;
+        const double z = mean / (noise[size_t(l)] / std::sqrt(0.5 * m));
+        if (z < 4.5) continue;
+        // The largest within 2 px across.
+        bool peak = true;
+        for (int d = -2; d <= 2 && peak; ++d) {
+          if (d == 0) continue;
+          double mm = 0;
+          int cc = 0;
+          if (score(y + d, x0, x1, &mm, &cc) && mm > mean) peak = false;
+        }
+        if (!peak) continue;
+        // The region runs on a metre beyond it on both sides, at most of its columns.
+        int deep = 0, looked = 0;
+        for (int xx = x0; xx <= x1; xx += 3) {
+          ++looked;
+          bool up = true, down = true;
+          for (int k = 1; k <= beyond && (up || down); ++k) {
+            up = up && y - k >= 0 && (k < kOff || lab(y - k, xx) == l);
+            down = down && y + k < gr.rows && (k < kOff || lab(y + k, xx) == l);
+          }
+          deep += up && down;
+        }
+        if (deep < 0.7 * looked) continue;
+        cands.push_back({y, x0, x1, z});
+      }
+    }
+    // One cut a line: of candidates within 2 px across that overlap, the strongest.
+    std::vector<char> dropped(cands.size(), 0);
+    for (size_t i = 0; i < cands.size(); ++i)
+      for (size_t j = 0; j < cands.size(); ++j)
+        if (i != j && std::abs(cands[i].y - cands[j].y) <= 2 && cands[j].z > cands[i].z &&
+            std::min(cands[i].x1, cands[j].x1) - std::max(cands[i].x0, cands[j].x0) > 0)
+          dropped[i] = 1;
+    for (size_t i = 0; i < cands.size(); ++i) {
+      if (dropped[i]) continue;
+      const Cand& c = cands[i];
+      for (int x = c.x0; x <= c.x1; ++x) {
+        const cv::Point p = axis == 0 ? cv::Point(x, c.y) : cv::Point(c.y, x);
+        cuts(p) = 255;
+      }
+      ++*count;
+    }
+  }
+  return cuts_all;
+}
+
+
 namespace {
 // Room labels as seeds. A room's number is printed in its middle, one label a room; a free
 // region holding two labels side by side is two rooms whose partition is not drawn or too
@@ -2670,10 +2826,18 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   {
     std::vector<cv::Rect> stair_boxes;
     for (const auto& st : fp.stairs) stair_boxes.push_back(st.box);
+    int faint_cuts = 0;
+    const cv::Mat1b faint_partitions = opt.faint_partitions ? FaintPartitionCuts(e, free_mask, faint, stair_boxes, s, &faint_cuts)
+                                                            : cv::Mat1b::zeros(walls.size());
+    free_mask &= ~faint_partitions;
     int split = 0;
     fp.cuts = opt.split_at_labels ? SplitAtRoomLabels(e, free_mask, stair_boxes, s, &split)
                                   : cv::Mat1b::zeros(walls.size());
     free_mask &= ~fp.cuts;
+    fp.cuts |= faint_partitions;
+    if (report && faint_cuts)
+      report->Add(Code::kPlanFaintPartitions, Severity::kInfo, "spaces", "",
+                  std::to_string(faint_cuts) + " free region(s) cut along faint straight lines (partitions drawn too pale for the ink)");
     if (report && split)
       report->Add(Code::kPlanSplitAtLabels, Severity::kInfo, "spaces", "",
                   std::to_string(split) + " region(s) holding several room labels cut between them (partitions not drawn or too faint)");

@@ -1108,7 +1108,33 @@ TEST(PlanStages, PaleHairlinesSplitRoomsButNotTheCorridorTheyEndAt) {
   EXPECT_EQ(spaces(opt), std::make_pair(11, 1)) << "ten rooms and the corridor";
   opt.hairline_dip = opt.line_dip;  // the hairline test as weak as the enhancement's
   opt.split_at_labels = false;      // (the labels would split the rooms too)
-  EXPECT_EQ(spaces(opt).first, 7) << "without it the upper row of rooms is one space";
+  EXPECT_EQ(spaces(opt).first, 11) << "the partitions found over their whole runs instead";
+  opt.faint_partitions = false;
+  EXPECT_EQ(spaces(opt).first, 7) << "without either the upper row of rooms is one space";
+}
+
+TEST(PlanStages, PartitionsTooFaintForTheInkStillPartTheirRooms) {
+  // Seed 45's rooms (din, 14 px/m): partitions drawn so pale that after the photo's blur and
+  // noise they dip 3 grey levels below the paper, no pixel of them ink, and the hairline test
+  // (averaged over 31 px) sees a few pieces of them. Over the whole run from wall to wall the
+  // noise averages out, and the line is there.
+  cv::Mat3f img(400, 900, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0), pale(233, 233, 233);
+  const int room = 84, x0 = 80, rooms = 8;  // 6 m rooms at 14 px/m, 5.4 m deep
+  cv::rectangle(img, cv::Rect(x0, 80, rooms * room, 140), k, 5);
+  cv::line(img, cv::Point(x0, 156), cv::Point(x0 + rooms * room, 156), k, 2);  // a corridor below y = 156
+  cv::line(img, cv::Point(x0 + 20, 188), cv::Point(x0 + rooms * room - 20, 188), cv::Scalar(60, 160, 30), 3);
+  for (int i = 0; i < rooms; ++i) {
+    if (i > 0) cv::line(img, cv::Point(x0 + room * i, 82), cv::Point(x0 + room * i, 155), pale, 1);
+    cv::putText(img, "E" + std::to_string(10 + i), cv::Point(x0 + room * i + 30, 122), cv::FONT_HERSHEY_SIMPLEX, 0.4, k, 1,
+                cv::LINE_AA);
+  }
+  const cv::Mat3b photo = Photographed(img, 1.3, 3.0, 45);
+  ExtractOptions opt;
+  opt.split_at_labels = false;  // (the labels would part the rooms as well)
+  EXPECT_EQ(RoomsAbove(ExtractAt(photo, 14.0, opt), 160), rooms) << "a room each";
+  opt.faint_partitions = false;
+  EXPECT_LT(RoomsAbove(ExtractAt(photo, 14.0, opt), 160), rooms / 2) << "the rule off: the rooms run together";
 }
 
 TEST(PlanStages, LabelsWhoseGlyphsStayApartAreNoWallAcrossTheirRooms) {

@@ -99,6 +99,7 @@ enum class Code : int {
   kPlanRegionFillsPicture = 1428,
   kPlanSheetTurned = 1429,
   kPlanDrawnInColour = 1430,
+  kPlanFaintPartitions = 1431,
   kExportNotGeoreferenced = 1501,
   kExportSpaceSkipped = 1502,
   kExportOpeningSkipped = 1503,

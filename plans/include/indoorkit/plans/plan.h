@@ -47,6 +47,7 @@ struct ExtractOptions {
   int min_label_px = 8;                ///< room labels lower than this (rectified px) are not read (~5 ms a label)
   bool split_at_labels = true;         ///< a region holding several room labels is cut between them
   bool labels_out_of_walls = true;     ///< room labels whose blurred glyphs touch the walls are no walls
+  bool faint_partitions = true;        ///< a region is cut along a straight line too faint for the ink, found over its whole run
   bool faint_treads = true;            ///< a block whose treads the strict line test misses is looked at for faint ones
   /// A region whose parts (each wider than a door) meet through a neck in a wall narrower than
   /// this (in the free space: a drawn door less the ink's reach) is two spaces joined through a
