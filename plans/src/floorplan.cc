@@ -1273,9 +1273,7 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
     for (int y = kOff; y + kOff < gr.rows; ++y)
       for (int x = 0; x < gr.cols; ++x) dip(y, x) = 0.5f * (gr(y - kOff, x) + gr(y + kOff, x)) - gr(y, x);
     cv::Mat1i lab;
-    cv::Mat1i st;
-    cv::Mat cen;
-    const int n = cv::connectedComponentsWithStats(fr, lab, st, cen, 4, CV_32S);
+    const int n = cv::connectedComponents(fr, lab, 4, CV_32S);
     // Each region's noise: the median absolute dip over its pixels (x 1.4826).
     std::vector<std::vector<float>> vals{size_t(n)};
     for (int y = kOff; y + kOff < gr.rows; ++y)
@@ -1290,7 +1288,6 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
     }
     struct Cand { int y, x0, x1; double z; };
     std::vector<Cand> cands;
-    // Score of the run [x0, x1] on row y: its mean dip and the stretches carrying it.
     // Score of the run [x0, x1] on row y: its dip (the darker side's mean grey less the
     // line's: a line is darker than the paper on both sides, not beside a darker line) and
     // how many of its stretches carry it.
@@ -1378,7 +1375,6 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
   }
   return cuts_all;
 }
-
 
 namespace {
 // Room labels as seeds. A room's number is printed in its middle, one label a room; a free
@@ -2837,7 +2833,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     fp.cuts |= faint_partitions;
     if (report && faint_cuts)
       report->Add(Code::kPlanFaintPartitions, Severity::kInfo, "spaces", "",
-                  std::to_string(faint_cuts) + " free region(s) cut along faint straight lines (partitions drawn too pale for the ink)");
+                  std::to_string(faint_cuts) + " cut(s) along faint straight lines across free regions (partitions drawn too pale for the ink)");
     if (report && split)
       report->Add(Code::kPlanSplitAtLabels, Severity::kInfo, "spaces", "",
                   std::to_string(split) + " region(s) holding several room labels cut between them (partitions not drawn or too faint)");
