@@ -2815,6 +2815,53 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // (The bridging took the X's arms for walls broken off and joined them: not within it.)
       fp.bridges(b + roi.tl()).setTo(0);
     }
+    // A cross the strokes above miss (drawn thick at 9-20 px/m and blurred, the axis runs cut
+    // them where they cross and meet the corners, or they join ink beside the box): the cells
+    // the axis-parallel walls and the bridges (a lift's door closed) enclose, 0.9-3.5 m across,
+    // rectangles (filling half their box), whose grey is dark along both diagonals - from 0.15
+    // to 0.85 of the way, 40 levels darker than the cell's upper quartile grey (its paper, or a
+    // lift's grey fill: a thick cross covers half of it) at 80 % of the points, the darkest
+    // pixel within one of each.
+    if (opt.crossed_cells) {
+      cv::Mat1b cells = fp.inside(roi) & ~(axis_runs | fp.bridges(roi));
+      cv::Mat1i cl, cs;
+      cv::Mat cc;
+      const int cn = cv::connectedComponentsWithStats(cells, cl, cs, cc, 4, CV_32S);
+      const cv::Mat1b g = e.gray(roi);
+      const cv::Rect whole(0, 0, g.cols, g.rows);
+      for (int i = 1; i < cn; ++i) {
+        const cv::Rect b(cs(i, cv::CC_STAT_LEFT), cs(i, cv::CC_STAT_TOP), cs(i, cv::CC_STAT_WIDTH), cs(i, cv::CC_STAT_HEIGHT));
+        if (std::min(b.width, b.height) < 0.9 * s || std::max(b.width, b.height) > 3.5 * s) continue;
+        if (b.width > 1.8 * b.height || b.height > 1.8 * b.width || cs(i, cv::CC_STAT_AREA) < 0.5 * b.area()) continue;
+        bool again = false;
+        for (const auto& x : crossed) again = again || (x & (b + roi.tl())).area() > 0.3 * b.area();
+        if (again) continue;
+        std::vector<uchar> grey;
+        for (int y = b.y; y < b.br().y; y += 2)
+          for (int x = b.x; x < b.br().x; x += 2)
+            if (cl(y, x) == i) grey.push_back(g(y, x));
+        if (grey.empty()) continue;
+        std::nth_element(grey.begin(), grey.begin() + long(3 * grey.size() / 4), grey.end());
+        const int fill = grey[3 * grey.size() / 4];
+        int dark = 0, points = 0;
+        for (int d = 0; d < 2; ++d)
+          for (double f = 0.15; f <= 0.851; f += 0.05) {
+            const cv::Point p(b.x + int(std::lround(f * (b.width - 1))),
+                              d == 0 ? b.y + int(std::lround(f * (b.height - 1))) : b.y + int(std::lround((1 - f) * (b.height - 1))));
+            ++points;
+            int darkest = 255;
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx)
+                if (whole.contains(p + cv::Point(dx, dy))) darkest = std::min<int>(darkest, g(p + cv::Point(dx, dy)));
+            dark += darkest < fill - 40;
+          }
+        if (dark < 0.8 * points) continue;
+        crossed.push_back(b + roi.tl());
+        const cv::Rect near_box = Padded(b, int(std::lround(0.3 * s)), roi.size());
+        cross_free(near_box + roi.tl()) |= walls(near_box + roi.tl()) & ~axis_runs(near_box);
+        fp.bridges(b + roi.tl()).setTo(0);
+      }
+    }
   }
 
   // Spaces: free regions inside the outline.

@@ -2231,6 +2231,26 @@ TEST(PlanPipeline, FaintTreadsOfStaircasesDrawnSmallAreCounted) {
   }
 }
 
+TEST(PlanPipeline, LiftsWhoseCrossTheStrokeTestMissesAreElevators) {
+  // Seeds 6 (fr, 16.7 px/m) and 76 (cad): lifts drawn grey with their cross thick and blurred,
+  // or the cross joined to the ink beside the box: the axis runs cut the strokes apart where
+  // they cross and meet the corners, no piece spans the box, and the triangles were specks.
+  // The cell the box's walls enclose is dark along both diagonals.
+  for (const uint64_t seed : {6u, 76u}) {
+    samples::WorldOptions wo;
+    wo.seed = seed;
+    auto lifts_matched = [&](const ExtractOptions& opt) {
+      Report report;
+      const GeneratedRun g = RunOnGeneratedWorld(wo, &report, opt);
+      return ScoreAgainstItsStorey(g.world, g.result).spaces.matched_by_kind[size_t(SpaceKind::kElevator)];
+    };
+    ExtractOptions opt;
+    const int with = lifts_matched(opt);
+    opt.crossed_cells = false;
+    EXPECT_GT(with, lifts_matched(opt)) << seed;
+  }
+}
+
 TEST(PlanStages, ATurnedSheetKeepsItsRectification) {
   // Each pixel of the turned sheet maps to the photo where the pixel it came from did.
   plans::SheetResult s;
