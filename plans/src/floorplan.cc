@@ -1224,6 +1224,12 @@ std::vector<cv::Rect> GlyphWords(const cv::Mat1b& glyphs, double px_per_m, size_
   return words;
 }
 
+// The pixel `t` of the way along a diagonal of `b`: from its top left (d 0) or bottom left (d 1).
+cv::Point OnDiagonal(const cv::Rect& b, int d, double t) {
+  return {b.x + int(std::lround(t * (b.width - 1))),
+          d == 0 ? b.y + int(std::lround(t * (b.height - 1))) : b.y + int(std::lround((1 - t) * (b.height - 1)))};
+}
+
 // Partitions drawn so faint that no pixel of them is ink, or only pieces (hairlines 2-4 grey
 // levels below the paper after the photo's blur and noise; seed 45, din at 14 px/m): a line
 // that runs straight across a free region from wall to wall is looked for on the whole run at
@@ -2793,8 +2799,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       int on = 0, samples = 0;
       for (int d = 0; d < 2; ++d)
         for (double t = 0.2; t <= 0.8; t += 0.05) {
-          const cv::Point p(b.x + int(std::lround(t * (b.width - 1))),
-                            d == 0 ? b.y + int(std::lround(t * (b.height - 1))) : b.y + int(std::lround((1 - t) * (b.height - 1))));
+          const cv::Point p = OnDiagonal(b, d, t);
           ++samples;
           bool hit = false;
           for (int dy = -near; dy <= near && !hit; ++dy)
@@ -2846,8 +2851,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         int dark = 0, points = 0;
         for (int d = 0; d < 2; ++d)
           for (double f = 0.15; f <= 0.851; f += 0.05) {
-            const cv::Point p(b.x + int(std::lround(f * (b.width - 1))),
-                              d == 0 ? b.y + int(std::lround(f * (b.height - 1))) : b.y + int(std::lround((1 - f) * (b.height - 1))));
+            const cv::Point p = OnDiagonal(b, d, f);
             ++points;
             int darkest = 255;
             for (int dy = -1; dy <= 1; ++dy)

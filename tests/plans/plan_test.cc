@@ -2211,23 +2211,25 @@ TEST(PlanPipeline, LabelsTouchingDoorArcsOrWallsDoNotCutTheirRooms) {
   }
 }
 
+// The true spaces of `kind` matched on the generated world of `seed`, extracted with `opt`.
+int MatchedOfKind(uint64_t seed, SpaceKind kind, const ExtractOptions& opt) {
+  samples::WorldOptions wo;
+  wo.seed = seed;
+  Report report;
+  const GeneratedRun g = RunOnGeneratedWorld(wo, &report, opt);
+  return ScoreAgainstItsStorey(g.world, g.result).spaces.matched_by_kind[size_t(kind)];
+}
+
 TEST(PlanPipeline, FaintTreadsOfStaircasesDrawnSmallAreCounted) {
   // Seeds 2 (fr, 11.6 px/m) and 25 (din): treads 3-4 px apart that the photo's blur and noise
   // leave a few grey levels darker than the gaps between them, at half of their rows. The
   // strict line test found no flight there (seed 2's far stair room a ring round its block,
   // IoU 0.40); the bands' mean contrast finds every line, and the stair room is one space.
   for (const uint64_t seed : {2u, 25u}) {
-    samples::WorldOptions wo;
-    wo.seed = seed;
-    auto stairs_matched = [&](const ExtractOptions& opt) {
-      Report report;
-      const GeneratedRun g = RunOnGeneratedWorld(wo, &report, opt);
-      return ScoreAgainstItsStorey(g.world, g.result).spaces.matched_by_kind[size_t(SpaceKind::kStairs)];
-    };
     ExtractOptions opt;
-    const int with = stairs_matched(opt);
+    const int with = MatchedOfKind(seed, SpaceKind::kStairs, opt);
     opt.faint_treads = false;
-    EXPECT_GT(with, stairs_matched(opt)) << seed;
+    EXPECT_GT(with, MatchedOfKind(seed, SpaceKind::kStairs, opt)) << seed;
   }
 }
 
@@ -2237,17 +2239,10 @@ TEST(PlanPipeline, LiftsWhoseCrossTheStrokeTestMissesAreElevators) {
   // they cross and meet the corners, no piece spans the box, and the triangles were specks.
   // The cell the box's walls enclose is dark along both diagonals.
   for (const uint64_t seed : {6u, 76u}) {
-    samples::WorldOptions wo;
-    wo.seed = seed;
-    auto lifts_matched = [&](const ExtractOptions& opt) {
-      Report report;
-      const GeneratedRun g = RunOnGeneratedWorld(wo, &report, opt);
-      return ScoreAgainstItsStorey(g.world, g.result).spaces.matched_by_kind[size_t(SpaceKind::kElevator)];
-    };
     ExtractOptions opt;
-    const int with = lifts_matched(opt);
+    const int with = MatchedOfKind(seed, SpaceKind::kElevator, opt);
     opt.crossed_cells = false;
-    EXPECT_GT(with, lifts_matched(opt)) << seed;
+    EXPECT_GT(with, MatchedOfKind(seed, SpaceKind::kElevator, opt)) << seed;
   }
 }
 
