@@ -886,16 +886,6 @@ cv::Mat1b AcrossSigns(const cv::Mat1b& fill, const cv::Mat1b& hidden) {
   return out;
 }
 
-// Room labels among the plan's ink. Blurred glyphs merge into bars a glyph high; where a room
-// is small for its label the bar meets the partitions either side, joins the wall network and
-// cuts the room across (or, bridged along its row, seals it in two). A label is told from a
-// wall by its body: the solid ink without the long lines that pass it (partitions, walls),
-// opened by a square the thinnest walls do not hold, leaves a short bar at most a label high
-// that fills most but not all of its box, does not lie on a wall's line, and whose brightness
-// the glyphs modulate along it; where the photo left the glyphs apart, a word of them (below).
-// Returns the ink of such bars (all of it round each, the long lines through it excepted) and
-// words (their glyphs), to be taken out of the walls; `labels` counts them. All on the plan's
-// box.
 // The brightness's variation along the rows of `r` per unit of ink darkness: glyphs, their
 // counters and the gaps between them modulate it, a wall's ink is flat but for its ends.
 double RowTexture(const cv::Mat1b& gray, const cv::Rect& r) {
@@ -908,6 +898,16 @@ double RowTexture(const cv::Mat1b& gray, const cv::Rect& r) {
   return var / std::max(1.0, ink_sum);
 }
 
+// Room labels among the plan's ink. Blurred glyphs merge into bars a glyph high; where a room
+// is small for its label the bar meets the partitions either side, joins the wall network and
+// cuts the room across (or, bridged along its row, seals it in two). A label is told from a
+// wall by its body: the solid ink without the long lines that pass it (partitions, walls),
+// opened by a square the thinnest walls do not hold, leaves a short bar at most a label high
+// that fills most but not all of its box, does not lie on a wall's line, and whose brightness
+// the glyphs modulate along it; where the photo left the glyphs apart, a word of them (below).
+// Returns the ink of such bars (all of it round each, the long lines through it excepted) and
+// words (their glyphs), to be taken out of the walls; `labels` counts them. All on the plan's
+// box.
 cv::Mat1b LabelInk(const Enhanced& e, const cv::Mat1b& raw, const cv::Rect& box, double s, int max_gap_px, int* labels) {
   *labels = 0;
   const cv::Mat1b gray = e.gray(box);
@@ -1275,16 +1275,15 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
     cv::Mat1f gr;
     if (axis == 0) fr = usable, sk = skip, gr = g, fa = faint_ink(roi);
     else cv::transpose(usable, fr), cv::transpose(skip, sk), cv::transpose(g, gr), cv::transpose(faint_ink(roi), fa);
-    cv::Mat1f dip = cv::Mat1f::zeros(gr.size());
-    for (int y = kOff; y + kOff < gr.rows; ++y)
-      for (int x = 0; x < gr.cols; ++x) dip(y, x) = 0.5f * (gr(y - kOff, x) + gr(y + kOff, x)) - gr(y, x);
     cv::Mat1i lab;
     const int n = cv::connectedComponents(fr, lab, 4, CV_32S);
-    // Each region's noise: the median absolute dip over its pixels (x 1.4826).
-    std::vector<std::vector<float>> vals{size_t(n)};
+    // Each region's noise: the median absolute dip (the mean grey 4 px either side less the
+    // pixel's) over a third of its pixels, x 1.4826.
+    std::vector<std::vector<float>> vals(static_cast<size_t>(n));
     for (int y = kOff; y + kOff < gr.rows; ++y)
       for (int x = 0; x < gr.cols; ++x)
-        if (const int l = lab(y, x); l > 0 && !sk(y, x) && (x + y) % 3 == 0) vals[size_t(l)].push_back(std::abs(dip(y, x)));
+        if (const int l = lab(y, x); l > 0 && !sk(y, x) && (x + y) % 3 == 0)
+          vals[size_t(l)].push_back(std::abs(0.5f * (gr(y - kOff, x) + gr(y + kOff, x)) - gr(y, x)));
     std::vector<float> noise(size_t(n), 0.f);
     for (int l = 1; l < n; ++l) {
       auto& v = vals[size_t(l)];
@@ -2673,7 +2672,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // Looked at along the run two metres beyond the block either way, and a metre further
       // (up to 4 m) while the treads run on to the end: the ink of a flight crossed by a
       // sign or a label is not all in its block (nor in one block).
-      bool faint = false;  // TreadsAlong's `faint`, below
+      bool faint_look = false;  // TreadsAlong's `faint`, below (a second look)
       auto look_along = [&](int axis, int lo, int hi, cv::Rect* rect) {
         cv::Rect r = axis == 0 ? cv::Rect(box.x - lo, box.y, box.width + lo + hi, box.height)
                                : cv::Rect(box.x, box.y - lo, box.width, box.height + lo + hi);
@@ -2685,14 +2684,14 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         dark.setTo(0, hidden);
         const int core0 = axis == 0 ? box.x - r.x : box.y - r.y;
         const int core1 = core0 + (axis == 0 ? box.width : box.height);
-        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s, cored, faint);
+        Treads t = TreadsAlong(dark, hidden, axis, core0, core1, 0.18 * s, 0.40 * s, cored, faint_look);
         // Narrowed to the flights' width where the block holds more (walls drawn double,
         // a shaft beside): once.
         const int across = axis == 0 ? r.height : r.width;
         if (t.spacing_px > 0 && t.across1 - t.across0 < 0.85 * across && t.across1 - t.across0 >= 0.8 * s) {
           const cv::Rect sub = axis == 0 ? cv::Rect(0, t.across0, r.width, t.across1 - t.across0)
                                          : cv::Rect(t.across0, 0, t.across1 - t.across0, r.height);
-          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s, cored, faint);
+          t = TreadsAlong(dark(sub), hidden(sub), axis, core0, core1, 0.18 * s, 0.40 * s, cored, faint_look);
           r = cv::Rect(r.tl() + sub.tl(), sub.size());
         }
         *rect = r;
@@ -2706,7 +2705,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // drawn small and blurred, its treads 3-4 px apart; seed 2's far staircase at 11.6 px/m
       // was a ring round its block, IoU 0.40). A flight found by the strict test keeps its
       // box: the looser test also finds the landing's outline beside it.
-      for (faint = false;; faint = true) {
+      for (faint_look = false;; faint_look = true) {
         for (int axis = 0; axis < 2; ++axis) {
           int lo = 2 * metre, hi = 2 * metre;
           cv::Rect r;
@@ -2723,7 +2722,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
           }
           if (t.lines > best.lines) best = t, run_x = axis == 0, look = r;
         }
-        if (best.lines >= 6 || faint || !opt.faint_treads) break;
+        if (best.lines >= 6 || faint_look || !opt.faint_treads) break;
       }
       if (best.lines < 6) {
         // Flights are a rectangle of treads; what the closing joined to them through a wall's
@@ -2791,10 +2790,23 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     cv::Mat dc;
     const int dn = cv::connectedComponentsWithStats(diag, dl, ds, dc, 8, CV_32S);
     const int near = std::max(2, int(std::lround(0.08 * s)));
+    // A lift's box: 0.9-3.5 m across, its sides within 1.8 times each other.
+    auto lift_sized = [&](const cv::Rect& b) {
+      return std::min(b.width, b.height) >= 0.9 * s && std::max(b.width, b.height) <= 3.5 * s &&
+             b.width <= 1.8 * b.height && b.height <= 1.8 * b.width;
+    };
+    // A crossed box `b` (on the roi) taken: freed, what no axis-parallel run holds within
+    // 0.3 m of it (its ends where they meet the box's walls too); the bridging took the X's
+    // arms for walls broken off and joined them: not within it.
+    auto take_cross = [&](const cv::Rect& b) {
+      crossed.push_back(b + roi.tl());
+      const cv::Rect near_box = Padded(b, int(std::lround(0.3 * s)), roi.size());
+      cross_free(near_box + roi.tl()) |= walls(near_box + roi.tl()) & ~axis_runs(near_box);
+      fp.bridges(b + roi.tl()).setTo(0);
+    };
     for (int i = 1; i < dn; ++i) {
       const cv::Rect b(ds(i, cv::CC_STAT_LEFT), ds(i, cv::CC_STAT_TOP), ds(i, cv::CC_STAT_WIDTH), ds(i, cv::CC_STAT_HEIGHT));
-      if (std::min(b.width, b.height) < 0.9 * s || std::max(b.width, b.height) > 3.5 * s) continue;
-      if (b.width > 1.8 * b.height || b.height > 1.8 * b.width) continue;
+      if (!lift_sized(b)) continue;
       // Along both diagonals, from a fifth to four fifths of the way: the cross's pixels.
       int on = 0, samples = 0;
       for (int d = 0; d < 2; ++d)
@@ -2812,13 +2824,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       // (And thin: two strokes, not a blot of ink.)
       const double stroke = 2.0 * std::hypot(b.width, b.height);
       if (on < 0.9 * samples || ds(i, cv::CC_STAT_AREA) > stroke * std::max(4.0, 0.3 * s)) continue;
-      crossed.push_back(b + roi.tl());
-      // Freed: what no axis-parallel run holds within 0.3 m of it (its ends where they meet
-      // the box's walls too).
-      const cv::Rect near_box = Padded(b, int(std::lround(0.3 * s)), roi.size());
-      cross_free(near_box + roi.tl()) |= walls(near_box + roi.tl()) & ~axis_runs(near_box);
-      // (The bridging took the X's arms for walls broken off and joined them: not within it.)
-      fp.bridges(b + roi.tl()).setTo(0);
+      take_cross(b);
     }
     // A cross the strokes above miss (drawn thick at 9-20 px/m and blurred, the axis runs cut
     // them where they cross and meet the corners, or they join ink beside the box): the cells
@@ -2836,8 +2842,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       const cv::Rect whole(0, 0, g.cols, g.rows);
       for (int i = 1; i < cn; ++i) {
         const cv::Rect b(cs(i, cv::CC_STAT_LEFT), cs(i, cv::CC_STAT_TOP), cs(i, cv::CC_STAT_WIDTH), cs(i, cv::CC_STAT_HEIGHT));
-        if (std::min(b.width, b.height) < 0.9 * s || std::max(b.width, b.height) > 3.5 * s) continue;
-        if (b.width > 1.8 * b.height || b.height > 1.8 * b.width || cs(i, cv::CC_STAT_AREA) < 0.5 * b.area()) continue;
+        if (!lift_sized(b) || cs(i, cv::CC_STAT_AREA) < 0.5 * b.area()) continue;
         bool again = false;
         for (const auto& x : crossed) again = again || (x & (b + roi.tl())).area() > 0.3 * b.area();
         if (again) continue;
@@ -2860,10 +2865,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
             dark += darkest < fill - 40;
           }
         if (dark < 0.8 * points) continue;
-        crossed.push_back(b + roi.tl());
-        const cv::Rect near_box = Padded(b, int(std::lround(0.3 * s)), roi.size());
-        cross_free(near_box + roi.tl()) |= walls(near_box + roi.tl()) & ~axis_runs(near_box);
-        fp.bridges(b + roi.tl()).setTo(0);
+        take_cross(b);
       }
     }
   }

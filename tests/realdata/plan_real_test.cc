@@ -59,6 +59,8 @@ TEST(PlanRealData, BothRealPlansGiveAPlausibleModel) {
     EXPECT_FALSE(r.overlay_png.empty());
     // Neither marks the viewer in red (a green sign, a black dot): no red sign is claimed.
     EXPECT_FALSE(r.building.storeys[0].viewpoint.has_value()) << f;
+    // Their green and red are signal colours, not the drawing's ink.
+    EXPECT_EQ(report.Count(Code::kPlanDrawnInColour), 0u) << f;
   }
 }
 
@@ -74,6 +76,7 @@ TEST(PlanRealData, TheUpstreamCropOfThePlanIsAPlanToo) {
   const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
   EXPECT_GT(report.Count(Code::kPlanRegionFillsPicture), 0u);
   EXPECT_EQ(report.Count(Code::kPlanSplitAtLabels), 0u);
+  EXPECT_EQ(report.Count(Code::kPlanDrawnInColour), 0u);
   ASSERT_EQ(r.building.storeys.size(), 1u);
   EXPECT_GE(r.building.storeys[0].spaces.size(), 4u);
   EXPECT_LE(r.building.storeys[0].spaces.size(), 5u);
@@ -187,19 +190,15 @@ TEST(PlanRealData, AFloorPlanWithItsWallsInDarkRedHasWalls) {
   // colour they were no ink, and no space was found. Its line work outweighs the neutral ink
   // (2.2 times): it is the drawing's ink. (Its scale, estimated from the thickest ink - a
   // table drawn solid - is a third of the true one; the rooms merge where doors are wider
-  // than that scale's doors.) The real evacuation plans' green and red are signal colours.
+  // than that scale's doors.)
   const std::string path = test::SharedPath("data/floorplans/deepfloorplan_demo/45719584.jpg");
   Report report;
   const PlanResult r = RunPlanPipeline(Bytes(path), path, nullptr, PlanOptions{}, &report);
   EXPECT_EQ(report.Count(Code::kPlanDrawnInColour), 1u);
   ASSERT_EQ(r.building.storeys.size(), 1u);
   EXPECT_GE(r.building.storeys[0].spaces.size(), 3u);
-  for (const char* plan : {"simple_capture.jpg", "simple_capture_project.jpg", "plan-evakuacii-pri-pozhare.jpg"}) {
-    const std::string p = test::SharedPath(std::string("data/plans/ermakovss/") + plan);
-    Report rep;
-    RunPlanPipeline(Bytes(p), p, nullptr, PlanOptions{}, &rep);
-    EXPECT_EQ(rep.Count(Code::kPlanDrawnInColour), 0u) << plan;
-  }
+  // (That the real evacuation plans' signal colours are no ink is checked where they are run:
+  // BothRealPlansGiveAPlausibleModel, TheUpstreamCropOfThePlanIsAPlanToo.)
 }
 
 }  // namespace
