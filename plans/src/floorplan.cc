@@ -1242,7 +1242,9 @@ cv::Point OnDiagonal(const cv::Rect& b, int d, double t) {
 // the spread of the pixels' dips over the region, divided by the root of half the run:
 // neighbouring pixels share the blur); the largest within 2 px across (one cut a line); carried
 // by 6 of the run's 8 stretches (a door's gap in it at most; a label's glyphs in a row dip on
-// one or two). The region must run on a metre beyond it on both sides, at 70 % of its length.
+// one or two), its median pixel dipping half the mean (a row of pale names spread across
+// rooms dips at its glyphs only). The region must run on a metre beyond it on both sides, at
+// 70 % of its length.
 // Stair flights (their treads are such lines) are left alone. Returns the cuts.
 cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const cv::Mat1b& faint_ink,
                              const std::vector<cv::Rect>& stair_boxes, double s, int* count) {
@@ -1278,25 +1280,28 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
     cv::Mat1i lab;
     const int n = cv::connectedComponents(fr, lab, 4, CV_32S);
     // Each region's noise: the median absolute dip (the mean grey 4 px either side less the
-    // pixel's) over a third of its pixels, x 1.4826.
+    // pixel's) over a third of its pixels, x 1.4826, and no less than the grey's quantisation
+    // leaves (paper that saturates at 254 has most dips exactly 0: a median of 0 had the
+    // region skipped, seed 22's row of rooms merged into one).
     std::vector<std::vector<float>> vals(static_cast<size_t>(n));
     for (int y = kOff; y + kOff < gr.rows; ++y)
       for (int x = 0; x < gr.cols; ++x)
         if (const int l = lab(y, x); l > 0 && !sk(y, x) && (x + y) % 3 == 0)
           vals[size_t(l)].push_back(std::abs(0.5f * (gr(y - kOff, x) + gr(y + kOff, x)) - gr(y, x)));
+    constexpr float kQuantNoise = 0.5f;
     std::vector<float> noise(size_t(n), 0.f);
     for (int l = 1; l < n; ++l) {
       auto& v = vals[size_t(l)];
       if (v.size() < 50) continue;
       std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-      noise[size_t(l)] = 1.4826f * v[v.size() / 2];
+      noise[size_t(l)] = std::max(kQuantNoise, 1.4826f * v[v.size() / 2]);
     }
     struct Cand { int y, x0, x1; double z; };
     std::vector<Cand> cands;
     // Score of the run [x0, x1] on row y: its dip (the darker side's mean grey less the
     // line's: a line is darker than the paper on both sides, not beside a darker line) and
     // how many of its stretches carry it.
-    auto score = [&](int y, int x0, int x1, double* mean, int* carried) {
+    auto score = [&](int y, int x0, int x1, double* mean, int* carried, double* median = nullptr) {
       constexpr int kParts = 8;
       double above[kParts + 1] = {0}, below[kParts + 1] = {0}, line[kParts + 1] = {0};
       int part_n[kParts + 1] = {0};
@@ -1314,6 +1319,14 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
       *mean = dip_of(kParts);
       *carried = 0;
       for (int k = 0; k < kParts; ++k) *carried += part_n[k] == 0 || dip_of(k) > 0.3 * *mean;
+      if (median) {
+        std::vector<float> d;
+        d.reserve(size_t(m));
+        for (int x = x0; x <= x1; ++x)
+          if (!sk(y, x)) d.push_back(std::min(gr(y - kOff, x), gr(y + kOff, x)) - gr(y, x));
+        std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
+        *median = d[d.size() / 2];
+      }
       return m;
     };
     for (int y = kOff + 2; y + kOff + 2 < gr.rows; ++y) {
@@ -1333,8 +1346,9 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
         if (x1 - x0 + 1 < min_run || noise[size_t(l)] <= 0) continue;
         double mean = 0;
         int carried = 0;
-        const int m = score(y, x0, x1, &mean, &carried);
-        if (m == 0 || mean < 2.0 || carried < 6) continue;
+        double median = 0;
+        const int m = score(y, x0, x1, &mean, &carried, &median);
+        if (m == 0 || mean < 2.0 || carried < 6 || median < 0.5 * mean) continue;
         const double z = mean / (noise[size_t(l)] / std::sqrt(0.5 * m));
         if (z < 4.5) continue;
         // The largest within 2 px across.
@@ -2520,6 +2534,23 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   }
   const int max_gap = max_gap_px;
   int bridged = 0;
+  // Specks (a piece of a door's frame or arc, a sign's rim: under half a metre) are no wall to
+  // stop at: a wall end prolonged into a room's corner met a speck of the door's frame a pixel
+  // on, and the room stayed open to the corridor (seed 7). On the plan's box, as the skeleton.
+  const cv::Rect speck_roi = Padded(pr.box, 4, walls.size());
+  cv::Mat1i speck_lab;
+  std::vector<char> speck;
+  {
+    cv::Mat1i st;
+    cv::Mat ct;
+    const int n = cv::connectedComponentsWithStats(closed_walls(speck_roi), speck_lab, st, ct, 8, CV_32S);
+    speck.assign(size_t(n), 0);
+    for (int i = 1; i < n; ++i)
+      speck[size_t(i)] = opt.past_specks && std::max(st(i, cv::CC_STAT_WIDTH), st(i, cv::CC_STAT_HEIGHT)) < 0.5 * s;
+  }
+  auto stops_at = [&](int x, int y) {  // (x, y) on the image, in the speck box
+    return closed_walls(y, x) && !speck[size_t(speck_lab(y - speck_roi.y, x - speck_roi.x))];
+  };
   auto skel_at = [&](int x, int y) { return x >= 0 && y >= 0 && x < skel.cols && y < skel.rows && skel(y, x); };
   // One step along a skeleton branch: the neighbours of `at` other than `from`; with exactly
   // one, it moves there.
@@ -2601,8 +2632,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         q += d;
         ++gap;
         const int qx = int(std::lround(q.x)), qy = int(std::lround(q.y));
-        if (qx < 0 || qy < 0 || qx >= walls.cols || qy >= walls.rows || !fp.inside(qy, qx)) break;
-        if (closed_walls(qy, qx)) {
+        if (!speck_roi.contains(cv::Point(qx, qy)) || !fp.inside(qy, qx)) break;
+        if (stops_at(qx, qy)) {
           hit = true;
           end = cv::Point(qx, qy);
           break;

@@ -1137,6 +1137,37 @@ TEST(PlanStages, PartitionsTooFaintForTheInkStillPartTheirRooms) {
   EXPECT_LT(RoomsAbove(ExtractAt(photo, 14.0, opt), 160), rooms / 2) << "the rule off: the rooms run together";
 }
 
+TEST(PlanStages, FaintPartitionsOnPaperTheCameraSaturatedStillPartTheirRooms) {
+  // Seed 22 (fr, 16 px/m): the paper came out of the photo at the top of the grey scale, so
+  // most pixels of a room are 254 and the noise measured on them is nil; the partitions dip
+  // 2-3 levels. (A noise of 0 had every such region passed over: its row of rooms one space.)
+  // And a row of small pale names across the rooms is no partition: its glyphs dip where they
+  // are, the paper between them not at all.
+  cv::Mat3f img(400, 900, cv::Vec3f(268, 268, 268));
+  const cv::Scalar k(0, 0, 0), pale(212, 212, 212), name(180, 180, 180);
+  const int room = 96, x0 = 60, rooms = 8;  // 6 m rooms at 16 px/m, 6 m deep
+  cv::rectangle(img, cv::Rect(x0, 80, rooms * room, 150), k, 5);
+  cv::line(img, cv::Point(x0, 176), cv::Point(x0 + rooms * room, 176), k, 2);  // a corridor below y = 176
+  for (int i = 0; i < rooms; ++i) {
+    if (i > 0) cv::line(img, cv::Point(x0 + room * i, 82), cv::Point(x0 + room * i, 175), pale, 1);
+    cv::putText(img, "0.05" + std::to_string(i), cv::Point(x0 + room * i + 30, 112), cv::FONT_HERSHEY_SIMPLEX, 0.32, k, 1,
+                cv::LINE_AA);
+    cv::putText(img, "Buro", cv::Point(x0 + room * i + 8, 140), cv::FONT_HERSHEY_PLAIN, 0.7, name, 1, cv::LINE_AA);
+    cv::putText(img, "Buro", cv::Point(x0 + room * i + 56, 140), cv::FONT_HERSHEY_PLAIN, 0.7, name, 1, cv::LINE_AA);
+  }
+  const cv::Mat3b photo = Photographed(img, 1.5, 1.0, 22);
+  ExtractOptions opt;
+  opt.split_at_labels = false;  // (the labels would part the rooms as well)
+  const plans::FloorPlanPx fp = ExtractAt(photo, 16.0, opt);
+  EXPECT_EQ(RoomsAbove(fp, 180), rooms) << "a room each, none cut along the names' row";
+  int low = 0;  // spaces of the rooms' row that end above the names (a cut along their row)
+  for (const auto& sp : fp.spaces)
+    low += sp.kind != SpaceKind::kCorridor && cv::boundingRect(sp.rings[0]).br().y < 150;
+  EXPECT_EQ(low, 0);
+  opt.faint_partitions = false;
+  EXPECT_LT(RoomsAbove(ExtractAt(photo, 16.0, opt), 180), rooms / 2) << "the rule off: the rooms run together";
+}
+
 TEST(PlanStages, LabelsWhoseGlyphsStayApartAreNoWallAcrossTheirRooms) {
   // Seed 44's small rooms (cad, 15 px/m): labels nearly as wide as their rooms, the glyphs
   // apart after the blur (no bar), a pixel or two from the partitions. Bridged along their
@@ -2231,6 +2262,17 @@ TEST(PlanPipeline, FaintTreadsOfStaircasesDrawnSmallAreCounted) {
     opt.faint_treads = false;
     EXPECT_GT(with, MatchedOfKind(seed, SpaceKind::kStairs, opt)) << seed;
   }
+}
+
+TEST(PlanPipeline, AWallEndProlongedIntoADoorsCornerPassesOverAFramesSpeck) {
+  // Seed 7 (ru, 11.5 px/m): a room's door in its corner beside the wall across, a speck of
+  // its frame (a few pixels, joined to the walls through the route's arrow) a pixel below the
+  // wall's end. Prolonged, the wall stopped at the speck, and the room (E13) and the corridor
+  // were one space.
+  ExtractOptions opt;
+  const int with = MatchedOfKind(7, SpaceKind::kRoom, opt);
+  opt.past_specks = false;
+  EXPECT_GT(with, MatchedOfKind(7, SpaceKind::kRoom, opt));
 }
 
 TEST(PlanPipeline, LiftsWhoseCrossTheStrokeTestMissesAreElevators) {
