@@ -2524,32 +2524,31 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   // Then skeleton end points prolonged across what remains.
   cv::Mat1b skel;
   const cv::Mat1b closed_walls = walls | fp.bridges;
+  const cv::Rect box_roi = Padded(pr.box, 4, walls.size());  // the prolonging's reach
   {
     // Thinning is iterative and slow: only over the plan's box.
-    const cv::Rect roi = Padded(pr.box, 4, walls.size());
     skel = cv::Mat1b::zeros(walls.size());
     cv::Mat1b part;
-    cv::ximgproc::thinning(closed_walls(roi), part, cv::ximgproc::THINNING_ZHANGSUEN);
-    part.copyTo(skel(roi));
+    cv::ximgproc::thinning(closed_walls(box_roi), part, cv::ximgproc::THINNING_ZHANGSUEN);
+    part.copyTo(skel(box_roi));
   }
   const int max_gap = max_gap_px;
   int bridged = 0;
   // Specks (a piece of a door's frame or arc, a sign's rim: under half a metre) are no wall to
   // stop at: a wall end prolonged into a room's corner met a speck of the door's frame a pixel
-  // on, and the room stayed open to the corridor (seed 7). On the plan's box, as the skeleton.
-  const cv::Rect speck_roi = Padded(pr.box, 4, walls.size());
+  // on, and the room stayed open to the corridor (seed 7).
   cv::Mat1i speck_lab;
   std::vector<char> speck;
   {
     cv::Mat1i st;
     cv::Mat ct;
-    const int n = cv::connectedComponentsWithStats(closed_walls(speck_roi), speck_lab, st, ct, 8, CV_32S);
+    const int n = cv::connectedComponentsWithStats(closed_walls(box_roi), speck_lab, st, ct, 8, CV_32S);
     speck.assign(size_t(n), 0);
     for (int i = 1; i < n; ++i)
       speck[size_t(i)] = opt.past_specks && std::max(st(i, cv::CC_STAT_WIDTH), st(i, cv::CC_STAT_HEIGHT)) < 0.5 * s;
   }
-  auto stops_at = [&](int x, int y) {  // (x, y) on the image, in the speck box
-    return closed_walls(y, x) && !speck[size_t(speck_lab(y - speck_roi.y, x - speck_roi.x))];
+  auto stops_at = [&](int x, int y) {  // (x, y) on the image, in the box
+    return closed_walls(y, x) && !speck[size_t(speck_lab(y - box_roi.y, x - box_roi.x))];
   };
   auto skel_at = [&](int x, int y) { return x >= 0 && y >= 0 && x < skel.cols && y < skel.rows && skel(y, x); };
   // One step along a skeleton branch: the neighbours of `at` other than `from`; with exactly
@@ -2632,7 +2631,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         q += d;
         ++gap;
         const int qx = int(std::lround(q.x)), qy = int(std::lround(q.y));
-        if (!speck_roi.contains(cv::Point(qx, qy)) || !fp.inside(qy, qx)) break;
+        if (!box_roi.contains(cv::Point(qx, qy)) || !fp.inside(qy, qx)) break;
         if (stops_at(qx, qy)) {
           hit = true;
           end = cv::Point(qx, qy);
