@@ -1305,6 +1305,7 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
       constexpr int kParts = 8;
       double above[kParts + 1] = {0}, below[kParts + 1] = {0}, line[kParts + 1] = {0};
       int part_n[kParts + 1] = {0};
+      std::vector<float> pixel_dips;  // for the median
       for (int x = x0; x <= x1; ++x) {
         if (sk(y, x)) continue;
         const int k = std::min(kParts - 1, (x - x0) * kParts / (x1 - x0 + 1));
@@ -1312,6 +1313,7 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
           above[q] += gr(y - kOff, x), below[q] += gr(y + kOff, x), line[q] += gr(y, x);
           ++part_n[q];
         }
+        if (median) pixel_dips.push_back(std::min(gr(y - kOff, x), gr(y + kOff, x)) - gr(y, x));
       }
       const int m = part_n[kParts];
       if (m < 0.6 * (x1 - x0 + 1)) return 0;
@@ -1320,12 +1322,8 @@ cv::Mat1b FaintPartitionCuts(const Enhanced& e, const cv::Mat1b& free_all, const
       *carried = 0;
       for (int k = 0; k < kParts; ++k) *carried += part_n[k] == 0 || dip_of(k) > 0.3 * *mean;
       if (median) {
-        std::vector<float> d;
-        d.reserve(size_t(m));
-        for (int x = x0; x <= x1; ++x)
-          if (!sk(y, x)) d.push_back(std::min(gr(y - kOff, x), gr(y + kOff, x)) - gr(y, x));
-        std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
-        *median = d[d.size() / 2];
+        std::nth_element(pixel_dips.begin(), pixel_dips.begin() + long(pixel_dips.size() / 2), pixel_dips.end());
+        *median = pixel_dips[pixel_dips.size() / 2];
       }
       return m;
     };

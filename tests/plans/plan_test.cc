@@ -2251,17 +2251,21 @@ int MatchedOfKind(uint64_t seed, SpaceKind kind, const ExtractOptions& opt) {
   return ScoreAgainstItsStorey(g.world, g.result).spaces.matched_by_kind[size_t(kind)];
 }
 
+// The true spaces of `kind` matched on the world of `seed` with the rule `flag` on, against
+// those matched with it off: it must find more.
+void ExpectTheRuleMatchesMore(uint64_t seed, SpaceKind kind, bool ExtractOptions::*flag) {
+  ExtractOptions opt;
+  const int with = MatchedOfKind(seed, kind, opt);
+  opt.*flag = false;
+  EXPECT_GT(with, MatchedOfKind(seed, kind, opt)) << seed;
+}
+
 TEST(PlanPipeline, FaintTreadsOfStaircasesDrawnSmallAreCounted) {
   // Seeds 2 (fr, 11.6 px/m) and 25 (din): treads 3-4 px apart that the photo's blur and noise
   // leave a few grey levels darker than the gaps between them, at half of their rows. The
   // strict line test found no flight there (seed 2's far stair room a ring round its block,
   // IoU 0.40); the bands' mean contrast finds every line, and the stair room is one space.
-  for (const uint64_t seed : {2u, 25u}) {
-    ExtractOptions opt;
-    const int with = MatchedOfKind(seed, SpaceKind::kStairs, opt);
-    opt.faint_treads = false;
-    EXPECT_GT(with, MatchedOfKind(seed, SpaceKind::kStairs, opt)) << seed;
-  }
+  for (const uint64_t seed : {2u, 25u}) ExpectTheRuleMatchesMore(seed, SpaceKind::kStairs, &ExtractOptions::faint_treads);
 }
 
 TEST(PlanPipeline, AWallEndProlongedIntoADoorsCornerPassesOverAFramesSpeck) {
@@ -2269,10 +2273,7 @@ TEST(PlanPipeline, AWallEndProlongedIntoADoorsCornerPassesOverAFramesSpeck) {
   // its frame (a few pixels, joined to the walls through the route's arrow) a pixel below the
   // wall's end. Prolonged, the wall stopped at the speck, and the room (E13) and the corridor
   // were one space.
-  ExtractOptions opt;
-  const int with = MatchedOfKind(7, SpaceKind::kRoom, opt);
-  opt.past_specks = false;
-  EXPECT_GT(with, MatchedOfKind(7, SpaceKind::kRoom, opt));
+  ExpectTheRuleMatchesMore(7, SpaceKind::kRoom, &ExtractOptions::past_specks);
 }
 
 TEST(PlanPipeline, LiftsWhoseCrossTheStrokeTestMissesAreElevators) {
@@ -2280,12 +2281,7 @@ TEST(PlanPipeline, LiftsWhoseCrossTheStrokeTestMissesAreElevators) {
   // or the cross joined to the ink beside the box: the axis runs cut the strokes apart where
   // they cross and meet the corners, no piece spans the box, and the triangles were specks.
   // The cell the box's walls enclose is dark along both diagonals.
-  for (const uint64_t seed : {6u, 76u}) {
-    ExtractOptions opt;
-    const int with = MatchedOfKind(seed, SpaceKind::kElevator, opt);
-    opt.crossed_cells = false;
-    EXPECT_GT(with, MatchedOfKind(seed, SpaceKind::kElevator, opt)) << seed;
-  }
+  for (const uint64_t seed : {6u, 76u}) ExpectTheRuleMatchesMore(seed, SpaceKind::kElevator, &ExtractOptions::crossed_cells);
 }
 
 TEST(PlanStages, ATurnedSheetKeepsItsRectification) {
