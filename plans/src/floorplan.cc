@@ -1230,6 +1230,40 @@ cv::Point OnDiagonal(const cv::Rect& b, int d, double t) {
           d == 0 ? b.y + int(std::lround(t * (b.height - 1))) : b.y + int(std::lround((1 - t) * (b.height - 1)))};
 }
 
+// A lift's box `b` (its cross's corners) closed along its four sides. On each side the wall's
+// line is the row (or column) from 0.15 m inside the box to 0.5 m out from it that the walls
+// hold most along the side (the innermost of equals). A box is a lift's when the walls hold a
+// third of every side at least and two of its sides nearly whole (80 %; a sign hides part of
+// seed 18's third): then what the walls leave open on those lines (the lift's door; the wall
+// pieces beside it are shorter than the axis runs the cross is told from, and were freed with
+// it: `freed`) is drawn into `closure`, 3 px thick, and true returned. (An arrow's head, or a
+// door's leaf and swing, reads as a small cross in a room or a corridor: no walls round it.)
+bool CloseLiftSides(const cv::Mat1b& walls, const cv::Mat1b& freed, const cv::Rect& b, double s, cv::Mat1b* closure) {
+  const int in = int(std::lround(0.15 * s)), out = int(std::lround(0.5 * s));
+  const cv::Rect all(0, 0, walls.cols, walls.rows);
+  std::vector<cv::Rect> bands;
+  int whole = 0;
+  for (int side = 0; side < 4; ++side) {
+    const bool horiz = side < 2;  // the top and bottom sides run along x
+    const int len = horiz ? b.width : b.height;
+    const int edge = side == 0 ? b.y : side == 1 ? b.br().y - 1 : side == 2 ? b.x : b.br().x - 1;
+    const int outward = side == 0 || side == 2 ? -1 : 1;
+    int best = -1, best_count = 0;
+    for (int k = -in; k <= out; ++k) {
+      const int at = edge + outward * k;
+      const cv::Rect line = horiz ? cv::Rect(b.x, at, b.width, 1) : cv::Rect(at, b.y, 1, b.height);
+      if ((line & all) != line) continue;
+      if (const int c = cv::countNonZero(walls(line)); c > best_count) best_count = c, best = at;
+    }
+    if (best < 0 || 3 * best_count < len) return false;
+    whole += best_count >= 0.8 * len;
+    bands.push_back((horiz ? cv::Rect(b.x, best - 1, b.width, 3) : cv::Rect(best - 1, b.y, 3, b.height)) & all);
+  }
+  if (whole < 2) return false;
+  for (const cv::Rect& band : bands) (*closure)(band).setTo(255, ~walls(band) | freed(band));
+  return true;
+}
+
 // Partitions drawn so faint that no pixel of them is ink, or only pieces (hairlines 2-4 grey
 // levels below the paper after the photo's blur and noise; seed 45, din at 14 px/m): a line
 // that runs straight across a free region from wall to wall is looked for on the whole run at
@@ -2922,6 +2956,40 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::Mat1i sl, ss;
   cv::Mat sc;
   int n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+  // A lift run into a larger space (the region most of its box lies in is over three times
+  // the box's area, as the kind's test below): its door was not closed. Its box is closed
+  // along its sides where that parts it from the larger space (the region most of the box
+  // lies in, looked at over three times the box, is then under three times its area).
+  if (opt.lift_sides && !crossed.empty()) {
+    auto main_label = [](const cv::Mat1i& labels, const cv::Rect& r) {
+      std::map<int, int> in_box;
+      for (int y = r.y; y < r.br().y; ++y)
+        for (int x = r.x; x < r.br().x; ++x)
+          if (const int l = labels(y, x); l > 0) ++in_box[l];
+      int l = 0, most = 0;
+      for (const auto& [label, count] : in_box)
+        if (count > most) most = count, l = label;
+      return l;
+    };
+    cv::Mat1b closure = cv::Mat1b::zeros(walls.size());
+    bool closed = false;
+    for (const cv::Rect& x : crossed) {
+      const int l = main_label(sl, x);
+      if (l <= 0 || ss(l, cv::CC_STAT_AREA) <= 3 * x.area()) continue;
+      const cv::Rect around = Padded(x, std::max(x.width, x.height), walls.size());  // (the sides' reach within it)
+      closure(around).setTo(0);
+      if (!CloseLiftSides(walls, cross_free, x, s, &closure)) continue;
+      cv::Mat1i al, as;
+      cv::Mat ac;
+      cv::connectedComponentsWithStats(free_mask(around) & ~closure(around), al, as, ac, 4, CV_32S);
+      const int a = main_label(al, x - around.tl());
+      if (a <= 0 || as(a, cv::CC_STAT_AREA) > 3 * x.area()) continue;
+      fp.bridges(around) |= closure(around);
+      free_mask(around) &= ~closure(around);
+      closed = true;
+    }
+    if (closed) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+  }
   // A staircase run into a larger space: more of the region at its flights outside their
   // reach than in it.
   auto run_into_larger = [&](const FloorPlanPx::StairPx& st) {

@@ -928,6 +928,42 @@ TEST(PlanStages, ABoxCrossedCornerToCornerIsAnElevator) {
   EXPECT_EQ(small, 0) << "no triangle of the X is a space";
 }
 
+TEST(PlanStages, ALiftsDoorBetweenShortWallPiecesIsClosed) {
+  // The box above, its door in the corridor's wall between the rooms' doors, which come right
+  // up to the box (seeds 17 and 18): the pieces of wall beside the lift's door are 0.6 m, too
+  // short for the axis runs the cross is told from, and were freed with it. The lift opened
+  // into the corridor. Closed along the box's sides, it is an elevator again.
+  cv::Mat3f img(600, 900, cv::Vec3f(245, 245, 245));
+  const cv::Scalar k(0, 0, 0), paper(245, 245, 245);
+  cv::rectangle(img, cv::Rect(100, 100, 320, 180), k, 5);
+  cv::line(img, cv::Point(100, 190), cv::Point(420, 190), k, 3);  // the corridor's wall
+  cv::line(img, cv::Point(220, 100), cv::Point(220, 190), k, 3);
+  cv::line(img, cv::Point(264, 100), cv::Point(264, 190), k, 3);
+  cv::line(img, cv::Point(220, 150), cv::Point(264, 150), k, 3);  // the box: x 220-264, y 150-190
+  cv::line(img, cv::Point(220, 150), cv::Point(264, 190), k, 2, cv::LINE_AA);
+  cv::line(img, cv::Point(264, 150), cv::Point(220, 190), k, 2, cv::LINE_AA);
+  cv::line(img, cv::Point(200, 190), cv::Point(218, 190), paper, 5);  // the rooms' doors, beside the box
+  cv::line(img, cv::Point(266, 190), cv::Point(284, 190), paper, 5);
+  cv::line(img, cv::Point(233, 190), cv::Point(251, 190), paper, 5);  // the lift's door: pieces of 0.6 m beside it
+  cv::putText(img, "R1", cv::Point(150, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
+  cv::putText(img, "R2", cv::Point(330, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
+  const cv::Mat3b photo = Photographed(img, 1.2, 1.5, 31);
+  auto elevators = [&](const ExtractOptions& opt) {
+    int n = 0;
+    for (const auto& sp : ExtractAt(photo, 20.0, opt).spaces)
+      if (sp.kind == SpaceKind::kElevator) {
+        ++n;
+        EXPECT_GE(sp.area_px / 400.0, 0.75 * 3.8) << "the whole box";
+        EXPECT_LE(sp.area_px / 400.0, 3.8) << "not the corridor";
+      }
+    return n;
+  };
+  ExtractOptions opt;
+  EXPECT_EQ(elevators(opt), 1);
+  opt.lift_sides = false;
+  EXPECT_EQ(elevators(opt), 0) << "the rule off: the lift is the corridor's";
+}
+
 TEST(PlanStages, AThinStubInARoomStaysInItsOutline) {
   // A partition 2 px thick (a scan, no blur) that stops halfway across a room has the room on
   // both sides. Grown back to the walls' faces from both sides, the room would swallow it, and
@@ -2282,6 +2318,13 @@ TEST(PlanPipeline, LiftsWhoseCrossTheStrokeTestMissesAreElevators) {
   // they cross and meet the corners, no piece spans the box, and the triangles were specks.
   // The cell the box's walls enclose is dark along both diagonals.
   for (const uint64_t seed : {6u, 76u}) ExpectTheRuleMatchesMore(seed, SpaceKind::kElevator, &ExtractOptions::crossed_cells);
+}
+
+TEST(PlanPipeline, ALiftOpenThroughItsDoorIsClosedAlongItsBox) {
+  // Seed 17 (din, 24.7 px/m): the lift's door in the corridor's wall, a room's door right
+  // beside it; the wall pieces beside the lift's door were freed with its cross, and the lift
+  // was the corridor's.
+  ExpectTheRuleMatchesMore(17, SpaceKind::kElevator, &ExtractOptions::lift_sides);
 }
 
 TEST(PlanStages, ATurnedSheetKeepsItsRectification) {

@@ -50,6 +50,7 @@ struct ExtractOptions {
   bool faint_partitions = true;        ///< a region is cut along a straight line too faint for the ink, found over its whole run
   bool faint_treads = true;            ///< a block whose treads the strict line test misses is looked at for faint ones
   bool crossed_cells = true;           ///< a wall cell 0.9-3.5 m across dark along both diagonals is a lift, its strokes unseen
+  bool lift_sides = true;              ///< a lift's box is closed along its sides (its door too)
   bool past_specks = true;             ///< a wall end prolonged across a gap passes over specks (a door frame's piece) to a wall
   /// A region whose parts (each wider than a door) meet through a neck in a wall narrower than
   /// this (in the free space: a drawn door less the ink's reach) is two spaces joined through a
