@@ -895,24 +895,28 @@ TEST(PlanStages, ASpacesOutlineHasTheAreaOfItsPixels) {
   EXPECT_NEAR(a, 300 + 200 + 12, 1.0);
 }
 
-TEST(PlanStages, ABoxCrossedCornerToCornerIsAnElevator) {
-  // A 16 x 9 m building at 20 px/m: two rooms above a corridor, and between them a lift
-  // shaft 2.2 x 2.0 m drawn as a box with an X, as plans draw lifts and shafts. The X's four
-  // triangles (1.1 m2 each) are no rooms: the box is one space, an elevator.
+// A 16 x 9 m building at 20 px/m: two rooms (R1, R2) above a corridor, and between them a
+// lift shaft 2.2 x 2.0 m drawn as a box with an X, as plans draw lifts and shafts (the box: x
+// 220-264, y 150-190). Each door is a gap in the corridor's wall (y 190) from x0 to x1.
+cv::Mat3f LiftBetweenTwoRooms(const std::vector<std::pair<int, int>>& doors) {
   cv::Mat3f img(600, 900, cv::Vec3f(245, 245, 245));
   const cv::Scalar k(0, 0, 0);
   cv::rectangle(img, cv::Rect(100, 100, 320, 180), k, 5);
   cv::line(img, cv::Point(100, 190), cv::Point(420, 190), k, 3);  // the corridor's wall
   cv::line(img, cv::Point(220, 100), cv::Point(220, 190), k, 3);
   cv::line(img, cv::Point(264, 100), cv::Point(264, 190), k, 3);
-  cv::line(img, cv::Point(220, 150), cv::Point(264, 150), k, 3);  // the box: x 220-264, y 150-190
+  cv::line(img, cv::Point(220, 150), cv::Point(264, 150), k, 3);
   cv::line(img, cv::Point(220, 150), cv::Point(264, 190), k, 2, cv::LINE_AA);
   cv::line(img, cv::Point(264, 150), cv::Point(220, 190), k, 2, cv::LINE_AA);
-  cv::line(img, cv::Point(150, 190), cv::Point(168, 190), cv::Scalar(245, 245, 245), 5);  // doors
-  cv::line(img, cv::Point(320, 190), cv::Point(338, 190), cv::Scalar(245, 245, 245), 5);
-  cv::line(img, cv::Point(232, 190), cv::Point(252, 190), cv::Scalar(245, 245, 245), 5);
+  for (const auto& [x0, x1] : doors) cv::line(img, cv::Point(x0, 190), cv::Point(x1, 190), cv::Scalar(245, 245, 245), 5);
   cv::putText(img, "R1", cv::Point(150, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
   cv::putText(img, "R2", cv::Point(330, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
+  return img;
+}
+
+TEST(PlanStages, ABoxCrossedCornerToCornerIsAnElevator) {
+  // The X's four triangles (1.1 m2 each) are no rooms: the box is one space, an elevator.
+  const cv::Mat3f img = LiftBetweenTwoRooms({{150, 168}, {320, 338}, {232, 252}});
   const plans::FloorPlanPx fp = ExtractAt(Photographed(img, 1.2, 1.5, 31), 20.0);
   int elevators = 0, small = 0;
   for (const auto& sp : fp.spaces) {
@@ -933,20 +937,7 @@ TEST(PlanStages, ALiftsDoorBetweenShortWallPiecesIsClosed) {
   // up to the box (seeds 17 and 18): the pieces of wall beside the lift's door are 0.6 m, too
   // short for the axis runs the cross is told from, and were freed with it. The lift opened
   // into the corridor. Closed along the box's sides, it is an elevator again.
-  cv::Mat3f img(600, 900, cv::Vec3f(245, 245, 245));
-  const cv::Scalar k(0, 0, 0), paper(245, 245, 245);
-  cv::rectangle(img, cv::Rect(100, 100, 320, 180), k, 5);
-  cv::line(img, cv::Point(100, 190), cv::Point(420, 190), k, 3);  // the corridor's wall
-  cv::line(img, cv::Point(220, 100), cv::Point(220, 190), k, 3);
-  cv::line(img, cv::Point(264, 100), cv::Point(264, 190), k, 3);
-  cv::line(img, cv::Point(220, 150), cv::Point(264, 150), k, 3);  // the box: x 220-264, y 150-190
-  cv::line(img, cv::Point(220, 150), cv::Point(264, 190), k, 2, cv::LINE_AA);
-  cv::line(img, cv::Point(264, 150), cv::Point(220, 190), k, 2, cv::LINE_AA);
-  cv::line(img, cv::Point(200, 190), cv::Point(218, 190), paper, 5);  // the rooms' doors, beside the box
-  cv::line(img, cv::Point(266, 190), cv::Point(284, 190), paper, 5);
-  cv::line(img, cv::Point(233, 190), cv::Point(251, 190), paper, 5);  // the lift's door: pieces of 0.6 m beside it
-  cv::putText(img, "R1", cv::Point(150, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
-  cv::putText(img, "R2", cv::Point(330, 150), cv::FONT_HERSHEY_SIMPLEX, 0.5, k, 1, cv::LINE_AA);
+  const cv::Mat3f img = LiftBetweenTwoRooms({{200, 218}, {266, 284}, {233, 251}});
   const cv::Mat3b photo = Photographed(img, 1.2, 1.5, 31);
   auto elevators = [&](const ExtractOptions& opt) {
     int n = 0;
