@@ -2972,7 +2972,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       return l;
     };
     cv::Mat1b closure = cv::Mat1b::zeros(walls.size());
-    bool closed = false;
+    int closed = 0;
     for (const cv::Rect& x : crossed) {
       const int l = main_label(sl, x);
       if (l <= 0 || ss(l, cv::CC_STAT_AREA) <= 3 * x.area()) continue;
@@ -2986,9 +2986,12 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       if (a <= 0 || as(a, cv::CC_STAT_AREA) > 3 * x.area()) continue;
       fp.bridges(around) |= closure(around);
       free_mask(around) &= ~closure(around);
-      closed = true;
+      ++closed;
     }
     if (closed) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
+    if (report && closed)
+      report->Add(Code::kPlanElevators, Severity::kInfo, "spaces", "",
+                  std::to_string(closed) + " lift box(es) closed along their sides: their doors had run them into a larger space");
   }
   // A staircase run into a larger space: more of the region at its flights outside their
   // reach than in it.
