@@ -666,10 +666,12 @@ cv::Mat3b Photographed(cv::Mat3f img, double blur_sigma, double noise_sigma, int
 }
 
 // The plan's stages 2-5 on a sheet image, at a known scale.
-plans::FloorPlanPx ExtractAt(const cv::Mat3b& img, double px_per_m, const ExtractOptions& opt = {}) {
+// (`report`, if given, receives the findings.)
+plans::FloorPlanPx ExtractAt(const cv::Mat3b& img, double px_per_m, const ExtractOptions& opt = {},
+                             Report* report = nullptr) {
   const plans::Enhanced en = plans::Enhance(img, opt);
   Report r;
-  return plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), px_per_m, opt, &r);
+  return plans::ExtractFloorPlan(en, plans::FindPlanRegion(en, opt), px_per_m, opt, report ? report : &r);
 }
 
 int Corridors(const plans::FloorPlanPx& fp) {
@@ -939,9 +941,11 @@ TEST(PlanStages, ALiftsDoorBetweenShortWallPiecesIsClosed) {
   // into the corridor. Closed along the box's sides, it is an elevator again.
   const cv::Mat3f img = LiftBetweenTwoRooms({{200, 218}, {266, 284}, {233, 251}});
   const cv::Mat3b photo = Photographed(img, 1.2, 1.5, 31);
+  Report report;
   auto elevators = [&](const ExtractOptions& opt) {
     int n = 0;
-    for (const auto& sp : ExtractAt(photo, 20.0, opt).spaces)
+    report.Clear();
+    for (const auto& sp : ExtractAt(photo, 20.0, opt, &report).spaces)
       if (sp.kind == SpaceKind::kElevator) {
         ++n;
         EXPECT_GE(sp.area_px / 400.0, 0.75 * 3.8) << "the whole box";
@@ -951,6 +955,10 @@ TEST(PlanStages, ALiftsDoorBetweenShortWallPiecesIsClosed) {
   };
   ExtractOptions opt;
   EXPECT_EQ(elevators(opt), 1);
+  bool reported = false;  // the repair is said
+  for (const auto& f : report.findings())
+    reported = reported || (f.code == Code::kPlanElevators && f.message.rfind("1 lift box(es) closed", 0) == 0);
+  EXPECT_TRUE(reported);
   opt.lift_sides = false;
   EXPECT_EQ(elevators(opt), 0) << "the rule off: the lift is the corridor's";
 }
