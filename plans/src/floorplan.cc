@@ -2956,10 +2956,13 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
   cv::Mat1i sl, ss;
   cv::Mat sc;
   int n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
-  // A lift run into a larger space (the region most of its box lies in is over three times
-  // the box's area, as the kind's test below): its door was not closed. Its box is closed
-  // along its sides where that parts it from the larger space (the region most of the box
-  // lies in, looked at over three times the box, is then under three times its area).
+  // A lift's space is no larger than three times its cross's box (the cross's ends are lost
+  // to the walls it meets: its box is half the space's area); a cross in a larger space is
+  // something drawn in a room, or a lift run into that space through its door.
+  auto lift_sized_space = [](double area_px, const cv::Rect& cross) { return area_px <= 3.0 * cross.area(); };
+  // A lift run into a larger space (the region most of its box lies in): its door was not
+  // closed. Its box is closed along its sides where that parts it from the larger space (the
+  // region most of the box lies in, looked at over three times the box, is then lift-sized).
   if (opt.lift_sides && !crossed.empty()) {
     auto main_label = [](const cv::Mat1i& labels, const cv::Rect& r) {
       std::map<int, int> in_box;
@@ -2975,7 +2978,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     int closed = 0;
     for (const cv::Rect& x : crossed) {
       const int l = main_label(sl, x);
-      if (l <= 0 || ss(l, cv::CC_STAT_AREA) <= 3 * x.area()) continue;
+      if (l <= 0 || lift_sized_space(ss(l, cv::CC_STAT_AREA), x)) continue;
       const cv::Rect around = Padded(x, std::max(x.width, x.height), walls.size());  // (the sides' reach within it)
       closure(around).setTo(0);
       if (!CloseLiftSides(walls, cross_free, x, s, &closure)) continue;
@@ -2983,7 +2986,7 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
       cv::Mat ac;
       cv::connectedComponentsWithStats(free_mask(around) & ~closure(around), al, as, ac, 4, CV_32S);
       const int a = main_label(al, x - around.tl());
-      if (a <= 0 || as(a, cv::CC_STAT_AREA) > 3 * x.area()) continue;
+      if (a <= 0 || !lift_sized_space(as(a, cv::CC_STAT_AREA), x)) continue;
       fp.bridges(around) |= closure(around);
       free_mask(around) &= ~closure(around);
       ++closed;
@@ -3328,10 +3331,8 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
     }
     if (sp.rings.empty()) continue;
     sp.kind = CorridorShaped(sp.area_px, sp.width_px, opt) ? SpaceKind::kCorridor : SpaceKind::kRoom;
-    // (The cross's ends are lost to the walls it meets: its box is half the space's area. A
-    // cross in a larger space is something drawn in a room.)
     for (const cv::Rect& x : crossed)
-      if (sl(x.y + x.height / 2, x.x + x.width / 2) == i && sp.area_px <= 3.0 * x.area()) {
+      if (sl(x.y + x.height / 2, x.x + x.width / 2) == i && lift_sized_space(sp.area_px, x)) {
         sp.kind = sp.area_px >= 2.5 * s * s ? SpaceKind::kElevator : SpaceKind::kShaft;
         ++elevators;
       }
