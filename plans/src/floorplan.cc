@@ -2974,21 +2974,21 @@ FloorPlanPx ExtractFloorPlan(const Enhanced& e, const PlanRegion& pr, double px_
         if (count > most) most = count, l = label;
       return l;
     };
-    cv::Mat1b closure = cv::Mat1b::zeros(walls.size());
     int closed = 0;
     for (const cv::Rect& x : crossed) {
       const int l = main_label(sl, x);
       if (l <= 0 || lift_sized_space(ss(l, cv::CC_STAT_AREA), x)) continue;
       const cv::Rect around = Padded(x, std::max(x.width, x.height), walls.size());  // (the sides' reach within it)
-      closure(around).setTo(0);
-      if (!CloseLiftSides(walls, cross_free, x, s, &closure)) continue;
+      const cv::Rect box = x - around.tl();
+      cv::Mat1b closure = cv::Mat1b::zeros(around.size());
+      if (!CloseLiftSides(walls(around), cross_free(around), box, s, &closure)) continue;
       cv::Mat1i al, as;
       cv::Mat ac;
-      cv::connectedComponentsWithStats(free_mask(around) & ~closure(around), al, as, ac, 4, CV_32S);
-      const int a = main_label(al, x - around.tl());
+      cv::connectedComponentsWithStats(free_mask(around) & ~closure, al, as, ac, 4, CV_32S);
+      const int a = main_label(al, box);
       if (a <= 0 || !lift_sized_space(as(a, cv::CC_STAT_AREA), x)) continue;
-      fp.bridges(around) |= closure(around);
-      free_mask(around) &= ~closure(around);
+      fp.bridges(around) |= closure;
+      free_mask(around) &= ~closure;
       ++closed;
     }
     if (closed) n = cv::connectedComponentsWithStats(free_mask, sl, ss, sc, 4, CV_32S);
